@@ -1,0 +1,22 @@
+# Model core: tyre models, vehicle geometry and kinematics, equilibrium,
+# solvers. Pure computation: no files, no printing.
+file(GLOB STEADYTURN_MODEL_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/tyre/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/equilibrium/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp)
+add_library(steadyturn_model STATIC ${STEADYTURN_MODEL_SOURCES})
+target_include_directories(steadyturn_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(steadyturn_model PUBLIC Eigen3::Eigen)
+
+# Input and output: YAML parameter files, CSV, formatting. Depends on the core.
+file(GLOB STEADYTURN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(steadyturn_io STATIC ${STEADYTURN_IO_SOURCES})
+target_link_libraries(steadyturn_io PUBLIC steadyturn_model yaml-cpp)
+target_compile_definitions(steadyturn_io PUBLIC STEADYTURN_VERSION="${PROJECT_VERSION}")
+
+# Command line: a thin layer of subcommands over the two libraries.
+file(GLOB STEADYTURN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(steadyturn ${STEADYTURN_CLI_SOURCES})
+target_link_libraries(steadyturn PRIVATE steadyturn_io CLI11::CLI11 Threads::Threads)
+set_target_properties(steadyturn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

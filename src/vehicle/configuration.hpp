@@ -1,0 +1,61 @@
+#pragma once
+// Configuration kinematics of MODEL.md §3: for a roll φ and steer δ, the pose
+// of every body, the toroidal contact points, the cambers and the pitch μ that
+// keeps both tyres on the road. Purely geometric: no speed, no forces.
+
+#include <Eigen/Dense>
+#include <optional>
+
+#include "vehicle/vehicle.hpp"
+
+namespace steadyturn::vehicle {
+
+// Pose of one wheel in the world frame.
+struct WheelPose {
+    Eigen::Vector3d centre_m;    // W
+    Eigen::Vector3d spin_axis;   // w, unit, points to the right
+    Eigen::Vector3d contact_m;   // P, toroidal contact point on the road
+    Eigen::Vector3d heading;     // c = unit(w × ẑ), on the road
+    Eigen::Vector3d lateral;     // n = ẑ × c, on the road
+    double camber_rad = 0.0;     // γ = asin(w·ẑ)
+    double rolling_radius_m = 0.0;  // ρ = r − t + t cos γ, lever of S about w
+};
+
+struct Configuration {
+    double roll_rad = 0.0;
+    double steer_rad = 0.0;
+    double pitch_rad = 0.0;            // μ, nose-up positive
+    double kinematic_steer_rad = 0.0;  // Δ, rear heading to front heading on the road
+
+    Eigen::Matrix3d rear_rotation;   // R_rear = Rx(φ) Ry(μ): world from nominal, rear frame
+    Eigen::Matrix3d front_rotation;  // R_rear Rs(δ): world from nominal, front frame
+    Eigen::Vector3d translation_m;   // T: puts the rear contact at the origin
+
+    Eigen::Vector3d rear_frame_centre_m;
+    Eigen::Vector3d front_frame_centre_m;
+    Eigen::Matrix3d rear_frame_inertia_kgm2;   // about its mass centre, world axes
+    Eigen::Matrix3d front_frame_inertia_kgm2;
+    WheelPose rear;
+    WheelPose front;
+
+    Eigen::Vector3d steer_axis;          // s, unit, down and forward
+    Eigen::Vector3d steer_axis_point_m;  // Q: the world position of A, a point of the axis
+    Eigen::Vector3d steer_axis_point_nominal_m;  // A = (p + a, 0, 0)
+    Eigen::Vector3d centre_of_pressure_m;
+
+    // Maps a nominal point of the rear / front frame to the world.
+    Eigen::Vector3d rear_point(const Eigen::Vector3d& nominal) const;
+    Eigen::Vector3d front_point(const Eigen::Vector3d& nominal) const;
+};
+
+// Nominal steering-axis point A = (p + a, 0, 0) and direction s = (sin ε, 0, cos ε).
+Eigen::Vector3d nominal_steer_axis_point(const Vehicle& v);
+Eigen::Vector3d nominal_steer_axis(const Vehicle& v);
+
+// The configuration at (φ, δ), with μ the root of P_f·ẑ = 0 nearest to
+// `pitch_guess_rad` (0 unless warm-started). Empty when no root is found
+// within the search range (status `no_pitch_root`).
+std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
+                                       double pitch_guess_rad = 0.0);
+
+}  // namespace steadyturn::vehicle
