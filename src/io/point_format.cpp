@@ -1,0 +1,80 @@
+#include "io/point_format.hpp"
+
+#include <iomanip>
+
+#include "io/input_error.hpp"
+#include "io/point_columns.hpp"
+
+namespace steadyturn::io {
+namespace {
+
+// Width of the name column of the table format.
+constexpr int kTableNameWidth = 24;
+
+void write_json(std::ostream& out, const solver::PointResult& p) {
+    out << "{\n";
+    const auto columns = point_columns();
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+        const Column& c = columns[k];
+        const std::string text = cell(c, p);
+        out << "  \"" << c.name << "\": ";
+        if (c.kind == ColumnKind::text) {
+            out << '"' << text << '"';
+        } else {
+            out << (text.empty() ? "null" : text);
+        }
+        out << (k + 1 < columns.size() ? ",\n" : "\n");
+    }
+    out << "}\n";
+}
+
+void write_table(std::ostream& out, const solver::PointResult& p) {
+    for (const Column& c : point_columns()) {
+        const std::string text = cell(c, p);
+        if (text.empty() && c.kind != ColumnKind::text) continue;
+        if (c.name == "reason" && text.empty()) continue;
+        out << std::left << std::setw(kTableNameWidth) << c.name << ' ' << text;
+        if (c.kind != ColumnKind::text && c.kind != ColumnKind::counter) out << "   " << c.description;
+        out << '\n';
+    }
+}
+
+}  // namespace
+
+PointFormat parse_point_format(std::string_view text) {
+    if (text == "table") return PointFormat::table;
+    if (text == "json") return PointFormat::json;
+    if (text == "csv") return PointFormat::csv;
+    throw InputError("--format: expected table, json or csv, got '" + std::string(text) + "'");
+}
+
+void write_point_csv_header(std::ostream& out) {
+    bool first = true;
+    for (const Column& c : point_columns()) {
+        out << (first ? "" : ",") << c.name;
+        first = false;
+    }
+    out << '\n';
+}
+
+void write_point_csv_row(std::ostream& out, const solver::PointResult& p) {
+    bool first = true;
+    for (const Column& c : point_columns()) {
+        out << (first ? "" : ",") << cell(c, p);
+        first = false;
+    }
+    out << '\n';
+}
+
+void write_point(std::ostream& out, const solver::PointResult& p, PointFormat format) {
+    switch (format) {
+        case PointFormat::table: write_table(out, p); break;
+        case PointFormat::json: write_json(out, p); break;
+        case PointFormat::csv:
+            write_point_csv_header(out);
+            write_point_csv_row(out, p);
+            break;
+    }
+}
+
+}  // namespace steadyturn::io

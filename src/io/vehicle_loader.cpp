@@ -1,0 +1,107 @@
+#include "io/vehicle_loader.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <sstream>
+
+#include "io/tyre_loader.hpp"
+#include "io/units.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace steadyturn::io {
+namespace {
+
+// Caster beyond this is not a steering geometry (the axis would lie flat).
+constexpr double kMaxCaster_deg = 90.0;
+// An inertia matrix is accepted as positive semi-definite down to this
+// fraction of its largest eigenvalue (round-off in hand-entered data).
+constexpr double kInertiaEigenTolerance = 1e-12;
+
+vehicle::RigidBody read_body(const StrictMap& m) {
+    vehicle::RigidBody b;
+    b.mass_kg = m.number("mass_kg", Rule::positive);
+    b.centre_m = {m.number("x_m", Rule::finite), 0.0, m.number("z_m", Rule::finite)};
+    const double ixx = m.number("I_xx_kgm2", Rule::non_negative);
+    const double iyy = m.number("I_yy_kgm2", Rule::non_negative);
+    const double izz = m.number("I_zz_kgm2", Rule::non_negative);
+    const double ixz = m.number("I_xz_kgm2", Rule::finite);
+    b.inertia_kgm2 << ixx, 0.0, ixz, 0.0, iyy, 0.0, ixz, 0.0, izz;
+    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia_kgm2).eigenvalues();
+    if (eig.minCoeff() < -kInertiaEigenTolerance * eig.cwiseAbs().maxCoeff()) {
+        std::ostringstream what;
+        what << "inertia is not positive semi-definite (smallest eigenvalue " << eig.minCoeff()
+             << " kg m^2): check I_xz_kgm2 against I_xx_kgm2 and I_zz_kgm2";
+        throw m.error_at("I_xz_kgm2", what.str());
+    }
+    return b;
+}
+
+// A body given whole, or as parts (frame, engine, rider, ...) to combine.
+vehicle::RigidBody read_body_or_parts(const StrictMap& m) {
+    if (!m.has("parts")) return read_body(m);
+    const std::vector<StrictMap> items = m.list_of_maps("parts");
+    if (items.empty()) throw m.error_at("parts", "expected at least one part");
+    std::vector<vehicle::RigidBody> parts;
+    for (const StrictMap& item : items) {
+        item.text("name");
+        parts.push_back(read_body(item));
+    }
+    return vehicle::combine(parts);
+}
+
+vehicle::Wheel read_wheel(const StrictMap& m) {
+    vehicle::Wheel w;
+    w.mass_kg = m.number("mass_kg", Rule::non_negative);
+    w.spin_inertia_kgm2 = m.number("spin_inertia_kgm2", Rule::non_negative);
+    w.diametral_inertia_kgm2 = m.number("diametral_inertia_kgm2", Rule::non_negative);
+    w.rolling_resistance = m.number("rolling_resistance", Rule::non_negative);
+    return w;
+}
+
+std::string relative_to(const std::string& file, const std::string& target) {
+    const std::filesystem::path t(target);
+    if (t.is_absolute()) return target;
+    return (std::filesystem::path(file).parent_path() / t).lexically_normal().string();
+}
+
+}  // namespace
+
+LoadedVehicle load_vehicle_file(const std::string& path, const std::optional<std::string>& rear_tyre,
+                                const std::optional<std::string>& front_tyre) {
+    const StrictMap top = load_yaml_file(path);
+    LoadedVehicle out;
+    out.file = path;
+    vehicle::Vehicle& v = out.vehicle;
+    v.name = top.text("name");
+    top.text("source");
+    v.gravity_mps2 = top.number("gravity_mps2", Rule::positive);
+
+    const StrictMap tyres = top.map("tyres");
+    out.rear_tyre_file = rear_tyre ? *rear_tyre : relative_to(path, tyres.text("rear"));
+    out.front_tyre_file = front_tyre ? *front_tyre : relative_to(path, tyres.text("front"));
+    if (rear_tyre) tyres.text_or("rear", "");
+    if (front_tyre) tyres.text_or("front", "");
+
+    const StrictMap geometry = top.map("geometry");
+    v.wheelbase_m = geometry.number("wheelbase_m", Rule::positive);
+    v.caster_rad = deg_to_rad(geometry.number("caster_deg", Rule::half_open_range(0.0, kMaxCaster_deg)));
+    v.trail_m = geometry.number("trail_m", Rule::finite);
+
+    v.rear_wheel = read_wheel(top.map("rear_wheel"));
+    v.front_wheel = read_wheel(top.map("front_wheel"));
+    v.rear_frame = read_body_or_parts(top.map("rear_frame"));
+    v.front_frame = read_body_or_parts(top.map("front_frame"));
+
+    const StrictMap aero = top.map("aerodynamics");
+    v.aero.air_density_kgpm3 = aero.number("air_density_kgpm3", Rule::non_negative);
+    v.aero.drag_area_m2 = aero.number("drag_area_m2", Rule::non_negative);
+    v.aero.lift_area_m2 = aero.number("lift_area_m2", Rule::non_negative);
+    v.aero.centre_of_pressure_m = {aero.number("x_m", Rule::finite), 0.0, aero.number("z_m", Rule::finite)};
+    top.reject_unknown_keys();
+
+    v.rear_wheel.tyre = load_tyre_file(out.rear_tyre_file);
+    v.front_wheel.tyre = load_tyre_file(out.front_tyre_file);
+    return out;
+}
+
+}  // namespace steadyturn::io

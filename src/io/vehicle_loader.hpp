@@ -1,0 +1,39 @@
+#pragma once
+// Motorcycle parameter files (params/*.yaml), read strictly
+// (io/yaml_reader.hpp). SI with angles in degrees, every key with its unit:
+//
+//   name: ...                 source: ...            gravity_mps2: > 0
+//   tyres: {rear: PATH, front: PATH}   # tyre files, relative to this file
+//   geometry: {wheelbase_m: > 0, caster_deg: [0, 90), trail_m}
+//   rear_wheel / front_wheel:
+//     {mass_kg, spin_inertia_kgm2, diametral_inertia_kgm2: >= 0,
+//      rolling_resistance: >= 0}
+//   rear_frame / front_frame: one BODY, or {parts: [BODY, ...]} combined by
+//     the parallel-axis theorem; BODY = {name (parts only), mass_kg: > 0,
+//     x_m, z_m, I_xx_kgm2, I_yy_kgm2, I_zz_kgm2, I_xz_kgm2} in the nominal
+//     configuration (x forward, z down, origin at the rear contact), I_xz the
+//     entry of H = I ω (−∫ x z dm, MODEL.md §2); the inertia must be positive
+//     semi-definite.
+//   aerodynamics: {air_density_kgpm3, drag_area_m2, lift_area_m2: >= 0,
+//                  x_m, z_m: centre of pressure, a rear-frame point}
+
+#include <optional>
+#include <string>
+
+#include "vehicle/vehicle.hpp"
+
+namespace steadyturn::io {
+
+struct LoadedVehicle {
+    vehicle::Vehicle vehicle;
+    std::string file;
+    std::string rear_tyre_file;
+    std::string front_tyre_file;
+};
+
+// `rear_tyre` / `front_tyre` override the tyre files the motorcycle names.
+LoadedVehicle load_vehicle_file(const std::string& path,
+                                const std::optional<std::string>& rear_tyre = std::nullopt,
+                                const std::optional<std::string>& front_tyre = std::nullopt);
+
+}  // namespace steadyturn::io
