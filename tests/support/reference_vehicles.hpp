@@ -6,7 +6,7 @@
 
 #include "vehicle/vehicle.hpp"
 
-namespace steadyturn::testing {
+namespace steadyturn::test {
 
 inline vehicle::RigidBody body(double mass, double x, double z, double Ixx, double Iyy, double Izz,
                                double Ixz) {
@@ -60,4 +60,4 @@ inline vehicle::Vehicle point_mass_bike(double height_m, double crown_m) {
 
 inline double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
-}  // namespace steadyturn::testing
+}  // namespace steadyturn::test

@@ -1,0 +1,170 @@
+// Invariants of the default motorcycle with Magic Formula tyres: the
+// independent balance checks of MODEL.md §9, mirror symmetry (MODEL.md §1),
+// and the statuses of inputs without a steady turn (MODEL.md §6).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/vehicle_loader.hpp"
+#include "solver/point_solver.hpp"
+#include "support/reference_vehicles.hpp"
+
+namespace steadyturn {
+namespace {
+
+using solver::NoTurnReason;
+using solver::PointResult;
+using solver::PointStatus;
+using test::deg;
+
+vehicle::Vehicle default_bike() {
+    return io::load_vehicle_file(std::string(STEADYTURN_SOURCE_DIR) + "/params/sport-touring-650.yaml").vehicle;
+}
+
+// 5 rolls × 4 steers = 20 points over roll 5–50°, steer 0.2–6°.
+const std::vector<double> kRolls_deg{5.0, 15.0, 27.0, 38.0, 50.0};
+const std::vector<double> kSteers_deg{0.2, 1.0, 3.0, 6.0};
+
+// MODEL.md §9: a direct solve reaches ~1e-12 of the force, moment and power
+// scales; 1e-9 leaves room for the conditioning at 50° roll.
+TEST(DefaultBikeChecks, IndependentBalancesHoldOverTheMap) {
+    const auto v = default_bike();
+    int solved = 0;
+    for (double roll : kRolls_deg) {
+        for (double steer : kSteers_deg) {
+            const PointResult p = solver::solve_point(v, deg(roll), deg(steer));
+            if (p.status != PointStatus::solved) {
+                ADD_FAILURE() << "roll " << roll << " steer " << steer << ": " << solver::to_string(p.reason);
+                continue;
+            }
+            ++solved;
+            EXPECT_LT(p.residual_norm, 1e-10);
+            EXPECT_LT(p.check_force_rel, 1e-9) << roll << " " << steer;
+            EXPECT_LT(p.check_moment_rel, 1e-9) << roll << " " << steer;
+            EXPECT_LT(p.check_power_rel, 1e-9) << roll << " " << steer;
+            // Steer torque scale: m g × trail ≈ 300 Nm; 1e-9 of it.
+            EXPECT_LT(std::abs(p.check_steer_torque_Nm), 3e-7) << roll << " " << steer;
+            // Iteration counts are bounds, not exact values.
+            EXPECT_LE(p.iterations, 12);
+            // Speed rises with roll at fixed steer is checked below; here
+            // the turn is into the lean.
+            EXPECT_GT(p.yaw_rate_radps, 0.0);
+        }
+    }
+    EXPECT_EQ(solved, 20);
+}
+
+// Seed trends (MODEL.md §10): speed rises with roll at fixed steer, radius
+// falls with steer at fixed roll.
+TEST(DefaultBikeTrends, SpeedRisesWithRollRadiusFallsWithSteer) {
+    const auto v = default_bike();
+    for (double steer : {1.0, 3.0}) {
+        double last = 0.0;
+        for (double roll : {10.0, 20.0, 30.0, 40.0}) {
+            const PointResult p = solver::solve_point(v, deg(roll), deg(steer));
+            ASSERT_EQ(p.status, PointStatus::solved);
+            EXPECT_GT(p.speed_mps, last);
+            last = p.speed_mps;
+        }
+    }
+    double last = 1e9;
+    for (double steer : {1.0, 2.0, 4.0, 6.0}) {
+        const PointResult p = solver::solve_point(v, deg(30.0), deg(steer));
+        ASSERT_EQ(p.status, PointStatus::solved);
+        EXPECT_LT(p.radius_m, last);
+        last = p.radius_m;
+    }
+}
+
+void expect_mirrored(const PointResult& a, const PointResult& b, double tol) {
+    auto same = [&](double x, double y, const char* what) {
+        EXPECT_NEAR(x, y, tol * std::max(std::abs(x), 1.0)) << what;
+    };
+    auto opposite = [&](double x, double y, const char* what) { same(x, -y, what); };
+    same(a.speed_mps, b.speed_mps, "speed");
+    same(a.radius_m, b.radius_m, "radius");
+    same(a.rear.load_N, b.rear.load_N, "N_r");
+    same(a.front.load_N, b.front.load_N, "N_f");
+    same(a.rear.longitudinal_force_N, b.rear.longitudinal_force_N, "S_r");
+    same(a.front.longitudinal_force_N, b.front.longitudinal_force_N, "S_f");
+    same(a.drive_torque_Nm, b.drive_torque_Nm, "T_d");
+    same(a.pitch_rad, b.pitch_rad, "pitch");
+    opposite(a.yaw_rate_radps, b.yaw_rate_radps, "yaw rate");
+    opposite(a.rear.slip_rad, b.rear.slip_rad, "λ_r");
+    opposite(a.front.slip_rad, b.front.slip_rad, "λ_f");
+    opposite(a.rear.lateral_force_N, b.rear.lateral_force_N, "F_r");
+    opposite(a.front.lateral_force_N, b.front.lateral_force_N, "F_f");
+    opposite(a.rear.aligning_moment_Nm, b.rear.aligning_moment_Nm, "M_z,r");
+    opposite(a.front.aligning_moment_Nm, b.front.aligning_moment_Nm, "M_z,f");
+    opposite(a.front.camber_rad, b.front.camber_rad, "γ_f");
+    opposite(a.steer_torque_Nm, b.steer_torque_Nm, "τ");
+    opposite(a.lateral_acceleration_g, b.lateral_acceleration_g, "lateral acceleration");
+}
+
+// MODEL.md §1 and §7: a left turn mirrors the right one, to ~1e-3 with the
+// published rBy3 (its combined-slip loss is slightly asymmetric) and to
+// round-off with rBy3 = 0.
+TEST(DefaultBikeMirror, LeftTurnMirrorsRightTurn) {
+    auto v = default_bike();
+    auto symmetric = v;
+    symmetric.rear_wheel.tyre.magic.combined.rBy3 = 0.0;
+    symmetric.front_wheel.tyre.magic.combined.rBy3 = 0.0;
+    for (double roll : {10.0, 30.0, 45.0}) {
+        for (double steer : {0.5, 2.0, 5.0}) {
+            const auto right = solver::solve_point(v, deg(roll), deg(steer));
+            const auto left = solver::solve_point(v, deg(-roll), deg(-steer));
+            ASSERT_EQ(right.status, PointStatus::solved);
+            ASSERT_EQ(left.status, PointStatus::solved);
+            expect_mirrored(right, left, 2e-3);
+            const auto right_sym = solver::solve_point(symmetric, deg(roll), deg(steer));
+            const auto left_sym = solver::solve_point(symmetric, deg(-roll), deg(-steer));
+            ASSERT_EQ(right_sym.status, PointStatus::solved);
+            // Round-off of a well-conditioned solve: 1e-9 relative.
+            expect_mirrored(right_sym, left_sym, 1e-9);
+        }
+    }
+}
+
+// MODEL.md §6: countersteer beyond the rigid turn needs Ω² ≤ 0.
+TEST(DefaultBikeNoTurn, CountersteerHasNoSteadyTurn) {
+    const auto p = solver::solve_point(default_bike(), deg(30.0), deg(-5.0));
+    EXPECT_EQ(p.status, PointStatus::no_steady_turn);
+    EXPECT_EQ(p.reason, NoTurnReason::omega_squared_nonpositive);
+    EXPECT_TRUE(std::isnan(p.speed_mps));
+    EXPECT_TRUE(std::isnan(p.steer_torque_Nm));
+    EXPECT_FALSE(std::isnan(p.kinematic_steer_rad));  // geometry is always given
+}
+
+// 62° needs |F/N| ≈ tan 62° ≈ 1.9, beyond the tyres' grip (D_y ≤ 1.3 F_z).
+TEST(DefaultBikeNoTurn, RollBeyondGripSaturatesATyre) {
+    const auto p = solver::solve_point(default_bike(), deg(62.0), deg(2.0));
+    EXPECT_EQ(p.status, PointStatus::no_steady_turn);
+    EXPECT_TRUE(p.reason == NoTurnReason::tyre_saturated_rear || p.reason == NoTurnReason::tyre_saturated_front)
+        << solver::to_string(p.reason);
+    EXPECT_TRUE(std::isnan(p.speed_mps));
+    EXPECT_TRUE(std::isnan(p.rear.load_N));
+}
+
+// MODEL.md §6: zero steer with slipping tyres is a steady turn (camber force
+// holds it), found from a guess borrowed from a small steer.
+TEST(DefaultBikeZeroSteer, CamberForceHoldsAZeroSteerTurn) {
+    const auto p = solver::solve_point(default_bike(), deg(30.0), 0.0);
+    ASSERT_EQ(p.status, PointStatus::solved);
+    EXPECT_GT(p.speed_mps, 0.0);
+    EXPECT_LT(p.check_moment_rel, 1e-9);
+}
+
+// A warm start from a neighbour reaches the same point as the rigid start.
+TEST(DefaultBikeWarmStart, SameSolutionFromANeighbour) {
+    const auto v = default_bike();
+    const auto neighbour = solver::solve_point(v, deg(30.0), deg(2.0));
+    const auto cold = solver::solve_point(v, deg(31.0), deg(2.2));
+    const auto warm = solver::solve_point(v, deg(31.0), deg(2.2), {}, &neighbour.solution);
+    ASSERT_EQ(warm.status, PointStatus::solved);
+    EXPECT_NEAR(warm.speed_mps / cold.speed_mps - 1.0, 0.0, 1e-12);
+    EXPECT_NEAR(warm.steer_torque_Nm / cold.steer_torque_Nm - 1.0, 0.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace steadyturn
