@@ -1,0 +1,30 @@
+#include "io/csv_writer.hpp"
+
+#include "io/number_text.hpp"
+
+namespace steadyturn::io {
+
+namespace {
+
+template <class Items, class Format>
+void write_line(std::ostream& out, const Items& items, Format format) {
+    bool first = true;
+    for (const auto& item : items) {
+        if (!first) out << ',';
+        out << format(item);
+        first = false;
+    }
+    out << '\n';
+}
+
+}  // namespace
+
+void write_csv_header(std::ostream& out, std::initializer_list<std::string_view> columns) {
+    write_line(out, columns, [](std::string_view c) { return c; });
+}
+
+void write_csv_row(std::ostream& out, std::initializer_list<double> values) {
+    write_line(out, values, [](double v) { return format_number(v); });
+}
+
+}  // namespace steadyturn::io

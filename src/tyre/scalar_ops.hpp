@@ -1,0 +1,57 @@
+#pragma once
+// Elementary functions that the tyre formulas need and that must work both
+// for double and for Eigen::AutoDiffScalar, so that the equilibrium can
+// differentiate through the tyre laws. Eigen 3.4's AutoDiff module has no
+// atan, and std::abs / a sign function on an AutoDiffScalar would need the
+// AutoDiff header here; these helpers compare *values* only, so no branch ever
+// depends on a derivative.
+
+#include <cmath>
+#include <concepts>
+
+namespace steadyturn::tyre {
+
+// An Eigen::AutoDiffScalar-like number: a value and a derivative vector.
+template <class T>
+concept DualNumber = requires(T x) {
+    x.value();
+    x.derivatives();
+};
+
+template <class T>
+double value_of(const T& x) {
+    if constexpr (DualNumber<T>) {
+        return x.value();
+    } else {
+        return static_cast<double>(x);
+    }
+}
+
+// sgn(0) = +1 (MODEL.md §7): the Magic Formula needs a two-valued sign.
+template <class T>
+double sgn(const T& x) {
+    return value_of(x) < 0.0 ? -1.0 : 1.0;
+}
+
+// |x|. At x = 0 the derivative is the right-hand one (+x'), the only choice
+// that keeps |x| differentiable from the side of positive arguments.
+template <class T>
+T abs_of(const T& x) {
+    return value_of(x) < 0.0 ? T(-x) : x;
+}
+
+// atan(x), d atan(x) = dx / (1 + x²).
+template <class T>
+T atan_of(const T& x) {
+    if constexpr (DualNumber<T>) {
+        const double v = x.value();
+        T result = x;
+        result.value() = std::atan(v);
+        result.derivatives() *= 1.0 / (1.0 + v * v);
+        return result;
+    } else {
+        return std::atan(x);
+    }
+}
+
+}  // namespace steadyturn::tyre
