@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "tyre/scalar_ops.hpp"
+#include "equilibrium/tyre_law_derivatives.hpp"
 #include "equilibrium/unknowns.hpp"
 #include "tyre/tyre_model.hpp"
 #include "vehicle/configuration.hpp"
@@ -192,7 +193,7 @@ Dynamics<T> evaluate_dynamics(const vehicle::Vehicle& v, const vehicle::Configur
         if (rigid_laws || law.kind == tyre::TyreModelKind::rigid) {
             wd.law = tyre::TyreForces<T>{T(0.0), T(0.0), T(0.0)};
         } else {
-            wd.law = tyre::tyre_forces(law, wd.slip_rad, T(p.camber_rad), wd.load_N, wd.kappa);
+            wd.law = tyre_law(law, wd.slip_rad, p.camber_rad, wd.load_N, wd.kappa);
         }
         wd.aligning_Nm = wd.law.Mz_Nm;
 

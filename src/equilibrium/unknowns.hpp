@@ -31,6 +31,15 @@ enum Equation : int {
     kEquationCount
 };
 
+// The unknowns of one wheel, rear then front.
+struct WheelUnknowns {
+    int slip, load, lateral, longitudinal, kappa;
+};
+inline constexpr WheelUnknowns kWheelUnknowns[2] = {
+    {kSlipRear, kLoadRear, kLateralRear, kLongitudinalRear, kKappaRear},
+    {kSlipFront, kLoadFront, kLateralFront, kLongitudinalFront, kKappaFront},
+};
+
 static_assert(static_cast<int>(kUnknownCount) == static_cast<int>(kEquationCount));
 constexpr int kSize = kUnknownCount;
 

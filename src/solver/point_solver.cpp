@@ -8,6 +8,7 @@
 #include "equilibrium/checks.hpp"
 #include "equilibrium/dynamics.hpp"
 #include "equilibrium/residual.hpp"
+#include "equilibrium/tyre_law_derivatives.hpp"
 #include "vehicle/configuration.hpp"
 
 namespace steadyturn::solver {
@@ -27,12 +28,43 @@ bool all_rigid(const vehicle::Vehicle& v) {
            v.front_wheel.tyre.kind == tyre::TyreModelKind::rigid;
 }
 
+// Newton on the residual of MODEL.md §6, computing the Jacobian (about seven
+// residuals' worth) only where a step needs it (solver/quasi_newton.hpp);
+// `inverse` in and out as quasi_newton_solve's `inverse_jacobian`.
 NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
-                         TyreLaws laws, const NewtonOptions& options) {
-    auto evaluate = [&](const State& xt, State& r, Jacobian& J) {
-        equilibrium::linearise(v, c, xt, laws, r, J);
+                         TyreLaws laws, const QuasiNewtonOptions& options, Jacobian& inverse) {
+    auto evaluate = [&](const State& xt, State& r, Jacobian* J) {
+        if (J != nullptr) {
+            equilibrium::linearise(v, c, xt, laws, r, *J);
+        } else {
+            r = equilibrium::residual(v, c, xt, laws);
+        }
     };
-    return newton_solve<equilibrium::kSize>(evaluate, x, options);
+    return quasi_newton_solve<equilibrium::kSize>(evaluate, x, options, inverse);
+}
+
+// The outcome of either method, in the terms the point reports.
+struct MethodSummary {
+    bool converged = false;
+    int iterations = 0;
+    int residual_evaluations = 0;
+    double residual_norm = kNaN;
+};
+
+// Solves the equilibrium from x with the chosen method; `inverse` as in
+// run_newton (the fixed-point scheme does not use it and leaves NaN).
+MethodSummary run_method(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
+                         const PointOptions& options, Jacobian& inverse) {
+    switch (options.method) {
+        case SolveMethod::fixed_point: {
+            const FixedPointSummary s = fixed_point_solve(v, c, x, options.fixed_point);
+            inverse.setConstant(kNaN);
+            return {s.status == FixedPointStatus::converged, s.iterations, s.residual_evaluations, s.residual_norm};
+        }
+        case SolveMethod::newton: break;
+    }
+    const NewtonSummary s = run_newton(v, c, x, TyreLaws::vehicle, options.newton, inverse);
+    return {s.status == NewtonStatus::converged, s.iterations, s.residual_evaluations, s.residual_norm};
 }
 
 // The largest lateral force the tyre can give at this camber and load in the
@@ -70,9 +102,8 @@ void fill_wheel(const equilibrium::WheelDynamics<double>& w, const vehicle::Whee
 // Fills every reported number of a converged state (MODEL.md §8), the steer
 // and drive torques (§6) and the checks (§9).
 void fill_solution(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
-                   PointResult& out) {
+                   const equilibrium::Dynamics<double>& d, PointResult& out) {
     using namespace equilibrium;
-    const Dynamics<double> d = evaluate_dynamics(v, c, x, false);
     const double rate = std::sqrt(x[kOmegaSquared]);  // |Ω|
     out.yaw_rate_radps = d.yaw_sign * rate;
     out.turn_centre_x_m = d.turn_centre_m.x();
@@ -120,29 +151,27 @@ void fill_solution(const vehicle::Vehicle& v, const vehicle::Configuration& c, c
     out.check_steer_torque_Nm = checks.steer_torque_Nm;
 }
 
-// MODEL.md §6 no-steady-turn conditions at a converged state.
-NoTurnReason classify(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x) {
+// MODEL.md §6 no-steady-turn conditions at a converged state x, whose
+// dynamics are d.
+NoTurnReason classify(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
+                      const equilibrium::Dynamics<double>& d) {
     using namespace equilibrium;
     if (!(x[kOmegaSquared] > 0.0)) return NoTurnReason::omega_squared_nonpositive;
     if (!(x[kLoadRear] > 0.0)) return NoTurnReason::wheel_lift_rear;
     if (!(x[kLoadFront] > 0.0)) return NoTurnReason::wheel_lift_front;
-    const Dynamics<double> d = evaluate_dynamics(v, c, x, false);
     if (!(d.wheels[kFront].contact_speed_unit > 0.0)) return NoTurnReason::front_wheel_moving_backwards;
-    // Saturation: the tyre law can no longer rise at the solution. The law
-    // rows are (F − F_tyre)/(m g), so ∂F_tyre/∂λ ≤ 0 ⇔ ∂r/∂λ ≥ 0.
-    State r;
-    Jacobian J;
-    linearise(v, c, x, TyreLaws::vehicle, r, J);
+    // Saturation: the tyre law can no longer rise at the solution,
+    // ∂F_tyre/∂λ ≤ 0 or ∂S_tyre/∂κ ≤ 0.
     const std::array<const tyre::Tyre*, 2> tyres{&v.rear_wheel.tyre, &v.front_wheel.tyre};
-    const std::array<int, 2> lat{kLawLateralRear, kLawLateralFront};
-    const std::array<int, 2> lon{kLawLongitudinalRear, kLawLongitudinalFront};
-    const std::array<int, 2> slip{kSlipRear, kSlipFront};
-    const std::array<int, 2> kappa{kKappaRear, kKappaFront};
+    const std::array<double, 2> camber{c.rear.camber_rad, c.front.camber_rad};
     const std::array<NoTurnReason, 2> saturated{NoTurnReason::tyre_saturated_rear,
                                                 NoTurnReason::tyre_saturated_front};
     for (int i = 0; i < 2; ++i) {
         if (tyres[i]->kind == tyre::TyreModelKind::rigid) continue;
-        if (J(lat[i], slip[i]) >= 0.0 || J(lon[i], kappa[i]) >= 0.0) return saturated[i];
+        const WheelUnknowns& u = kWheelUnknowns[i];
+        const TyreLawDerivatives law =
+            tyre_law_derivatives(*tyres[i], x[u.slip], camber[i], x[u.load], x[u.kappa]);
+        if (law.dFy[kLawSlip] <= 0.0 || law.dFx[kLawKappa] <= 0.0) return saturated[i];
     }
     return NoTurnReason::none;
 }
@@ -150,9 +179,10 @@ NoTurnReason classify(const vehicle::Vehicle& v, const vehicle::Configuration& c
 // The rigid-tyre solve of MODEL.md §6: with λ = κ = 0 the system is linear in
 // the rest, so Newton from zero lands on it in one step.
 std::optional<State> rigid_solve(const vehicle::Vehicle& v, const vehicle::Configuration& c,
-                                 const NewtonOptions& options, int& evaluations) {
+                                 const QuasiNewtonOptions& options, int& evaluations) {
     State x = State::Zero();
-    const NewtonSummary s = run_newton(v, c, x, TyreLaws::rigid, options);
+    Jacobian inverse = Jacobian::Constant(kNaN);
+    const NewtonSummary s = run_newton(v, c, x, TyreLaws::rigid, options, inverse);
     evaluations += s.residual_evaluations;
     if (s.status != NewtonStatus::converged) return std::nullopt;
     return x;
@@ -161,11 +191,15 @@ std::optional<State> rigid_solve(const vehicle::Vehicle& v, const vehicle::Confi
 }  // namespace
 
 PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
-                        const PointOptions& options, const equilibrium::State* warm_start) {
+                        const PointOptions& options, const equilibrium::State* warm_start,
+                        equilibrium::Jacobian* inverse_jacobian) {
     using namespace equilibrium;
     PointResult out;
     out.roll_rad = roll_rad;
     out.steer_rad = steer_rad;
+    const Jacobian inverse_in = inverse_jacobian != nullptr ? *inverse_jacobian : Jacobian::Constant(kNaN);
+    // Nothing is passed on from a point that is not solved.
+    if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);
     auto no_turn = [&](NoTurnReason why) {
         out.status = PointStatus::no_steady_turn;
         out.reason = why;
@@ -180,8 +214,10 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
     // (zero steer: no rigid turn centre) the solution at a small steer.
     std::optional<State> rigid;
     State x;
+    Jacobian inverse = Jacobian::Constant(kNaN);  // in and out of Newton
     if (warm_start != nullptr && warm_start->allFinite()) {
         x = *warm_start;
+        if (inverse_in.allFinite()) inverse = inverse_in;
     } else {
         rigid = rigid_solve(v, *c, options.newton, out.residual_evaluations);
         if (rigid) {
@@ -197,11 +233,11 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
         }
     }
 
-    const NewtonSummary s = run_newton(v, *c, x, TyreLaws::vehicle, options.newton);
+    const MethodSummary s = run_method(v, *c, x, options, inverse);
     out.iterations = s.iterations;
     out.residual_evaluations += s.residual_evaluations;
     out.residual_norm = s.residual_norm;
-    if (s.status != NewtonStatus::converged) {
+    if (!s.converged) {
         // Why no equilibrium was found: the rigid guess already needs Ω² ≤ 0,
         // or a tyre is asked for more lateral force than it can give.
         if (!rigid) rigid = rigid_solve(v, *c, options.newton, out.residual_evaluations);
@@ -225,12 +261,14 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
         out.status = PointStatus::not_converged;
         return out;
     }
-    const NoTurnReason why = classify(v, *c, x);
+    const Dynamics<double> d = evaluate_dynamics(v, *c, x, false);
+    const NoTurnReason why = classify(v, *c, x, d);
     if (why != NoTurnReason::none) return no_turn(why);
 
     out.status = PointStatus::solved;
     out.solution = x;
-    fill_solution(v, *c, x, out);
+    fill_solution(v, *c, x, d, out);
+    if (inverse_jacobian != nullptr) *inverse_jacobian = inverse;
     return out;
 }
 

@@ -8,10 +8,15 @@ namespace {
 const Eigen::Vector3d kDown = Eigen::Vector3d::UnitZ();
 const Eigen::Vector3d kRight = Eigen::Vector3d::UnitY();
 
-// Pitch root search: Newton on f(μ) = P_f(μ)·ẑ. The root is within a few
-// degrees of zero for any real geometry; the bound only stops a runaway.
+// Pitch root search: the secant method on f(μ) = P_f(μ)·ẑ, which is nearly
+// linear in μ (a rotation of the front contact about the rear one), so it
+// converges in a few evaluations of f, each costing two contact points. The
+// root is within a few degrees of zero for any real geometry; the bound only
+// stops a runaway.
 constexpr double kPitchTolerance_m = 1e-14;
-constexpr double kPitchDifferenceStep_rad = 1e-7;
+// Second point of the secant: a pitch change small against the root's
+// distance from a guess of 0, large against round-off in f.
+constexpr double kPitchSecantStep_rad = 1e-3;
 constexpr double kPitchSearchLimit_rad = 0.5;
 constexpr int kPitchMaxIterations = 50;
 
@@ -19,16 +24,25 @@ Eigen::Matrix3d rotation_about(const Eigen::Vector3d& axis, double angle_rad) {
     return Eigen::AngleAxisd(angle_rad, axis).toRotationMatrix();
 }
 
-// MODEL.md §3 step 2: toroidal contact of a wheel with centre W and spin axis w.
+// MODEL.md §3 step 2: toroidal contact point of a wheel with centre W and
+// spin axis w, P = W + (r − t) e + t ẑ with e = unit(ẑ − (ẑ·w) w).
+Eigen::Vector3d contact_point(const Eigen::Vector3d& centre, const Eigen::Vector3d& spin_axis,
+                              const tyre::TyreGeometry& shape) {
+    const Eigen::Vector3d down_in_plane = (kDown - kDown.dot(spin_axis) * spin_axis).normalized();
+    const double r = shape.outer_radius_m;
+    const double t = shape.crown_radius_m;
+    return centre + (r - t) * down_in_plane + t * kDown;
+}
+
+// MODEL.md §3 steps 2–3: contact, camber, heading and rolling radius.
 WheelPose wheel_pose(const Eigen::Vector3d& centre, const Eigen::Vector3d& spin_axis,
                      const tyre::TyreGeometry& shape) {
     WheelPose pose;
     pose.centre_m = centre;
     pose.spin_axis = spin_axis;
-    const Eigen::Vector3d down_in_plane = (kDown - kDown.dot(spin_axis) * spin_axis).normalized();
     const double r = shape.outer_radius_m;
     const double t = shape.crown_radius_m;
-    pose.contact_m = centre + (r - t) * down_in_plane + t * kDown;
+    pose.contact_m = contact_point(centre, spin_axis, shape);
     pose.heading = spin_axis.cross(kDown).normalized();
     pose.lateral = kDown.cross(pose.heading);
     pose.camber_rad = std::asin(spin_axis.dot(kDown));
@@ -44,31 +58,58 @@ struct Pose {
     WheelPose front;
 };
 
-// Everything that follows from (φ, δ, μ); the front contact height is the
-// pitch equation's residual.
-Pose pose_at(const Vehicle& v, double roll, double steer, double pitch) {
-    Pose pose;
-    pose.rear_rotation = rotation_about(Eigen::Vector3d::UnitX(), roll) *
-                         rotation_about(Eigen::Vector3d::UnitY(), pitch);
-    const Eigen::Matrix3d steer_rotation = rotation_about(nominal_steer_axis(v), steer);
-    pose.front_rotation = pose.rear_rotation * steer_rotation;
+// What does not change while the pitch root is sought: the roll and steer
+// rotations and the wheels in the rear frame's nominal axes (the front
+// wheel's after the steer rotation about the axis through A).
+struct FixedParts {
+    Eigen::Matrix3d roll;   // Rx(φ)
+    Eigen::Matrix3d steer;  // Rs(δ)
+    Eigen::Vector3d rear_centre;
+    Eigen::Vector3d front_centre;      // A + Rs(δ) (W_f − A)
+    Eigen::Vector3d front_spin_axis;   // Rs(δ) ŷ
+};
 
-    const double r_r = v.rear_wheel.tyre.geometry.outer_radius_m;
-    const double r_f = v.front_wheel.tyre.geometry.outer_radius_m;
-    const Eigen::Vector3d rear_centre_nominal(0.0, 0.0, -r_r);
-    const Eigen::Vector3d front_centre_nominal(v.wheelbase_m, 0.0, -r_f);
+FixedParts fixed_parts(const Vehicle& v, double roll, double steer) {
+    FixedParts f;
+    f.roll = rotation_about(Eigen::Vector3d::UnitX(), roll);
+    f.steer = rotation_about(nominal_steer_axis(v), steer);
     const Eigen::Vector3d axis_point = nominal_steer_axis_point(v);
+    f.rear_centre = {0.0, 0.0, -v.rear_wheel.tyre.geometry.outer_radius_m};
+    const Eigen::Vector3d front_centre_nominal(v.wheelbase_m, 0.0, -v.front_wheel.tyre.geometry.outer_radius_m);
+    f.front_centre = axis_point + f.steer * (front_centre_nominal - axis_point);
+    f.front_spin_axis = f.steer * kRight;
+    return f;
+}
+
+Eigen::Matrix3d rear_rotation_at(const FixedParts& fixed, double pitch) {
+    return fixed.roll * rotation_about(Eigen::Vector3d::UnitY(), pitch);  // MODEL.md §1: Rx(φ) Ry(μ)
+}
+
+// The pitch equation's residual (MODEL.md §3 step 4): the height of the front
+// contact above the rear one, P_f·ẑ − P_r·ẑ, without the rest of the pose.
+double front_contact_height(const Vehicle& v, const FixedParts& fixed, double pitch) {
+    const Eigen::Matrix3d rotation = rear_rotation_at(fixed, pitch);
+    const Eigen::Vector3d rear =
+        contact_point(rotation * fixed.rear_centre, rotation * kRight, v.rear_wheel.tyre.geometry);
+    const Eigen::Vector3d front = contact_point(rotation * fixed.front_centre, rotation * fixed.front_spin_axis,
+                                                v.front_wheel.tyre.geometry);
+    return front.z() - rear.z();
+}
+
+// Everything that follows from (φ, δ, μ).
+Pose pose_at(const Vehicle& v, const FixedParts& fixed, double pitch) {
+    Pose pose;
+    pose.rear_rotation = rear_rotation_at(fixed, pitch);
+    pose.front_rotation = pose.rear_rotation * fixed.steer;
 
     // First with T = 0, then T shifts the rear contact to the origin.
-    WheelPose rear = wheel_pose(pose.rear_rotation * rear_centre_nominal,
+    WheelPose rear = wheel_pose(pose.rear_rotation * fixed.rear_centre,
                                 pose.rear_rotation * kRight, v.rear_wheel.tyre.geometry);
     pose.translation = -rear.contact_m;
     pose.rear = wheel_pose(rear.centre_m + pose.translation, rear.spin_axis,
                            v.rear_wheel.tyre.geometry);
-    const Eigen::Vector3d front_centre =
-        pose.translation +
-        pose.rear_rotation * (axis_point + steer_rotation * (front_centre_nominal - axis_point));
-    pose.front = wheel_pose(front_centre, pose.front_rotation * kRight, v.front_wheel.tyre.geometry);
+    const Eigen::Vector3d front_centre = pose.translation + pose.rear_rotation * fixed.front_centre;
+    pose.front = wheel_pose(front_centre, pose.rear_rotation * fixed.front_spin_axis, v.front_wheel.tyre.geometry);
     return pose;
 }
 
@@ -94,25 +135,29 @@ Eigen::Vector3d Configuration::front_point(const Eigen::Vector3d& nominal) const
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
                                        double pitch_guess_rad) {
     // MODEL.md §3 step 4: μ is the root of P_f·ẑ = 0 nearest the guess.
-    auto height = [&](double pitch) { return pose_at(v, roll_rad, steer_rad, pitch).front.contact_m.z(); };
-    double pitch = pitch_guess_rad;
-    bool found = false;
-    for (int i = 0; i < kPitchMaxIterations; ++i) {
+    const FixedParts fixed = fixed_parts(v, roll_rad, steer_rad);
+    auto height = [&](double pitch) { return front_contact_height(v, fixed, pitch); };
+    double previous = pitch_guess_rad;
+    double f_previous = height(previous);
+    double pitch = pitch_guess_rad + kPitchSecantStep_rad;
+    bool found = std::abs(f_previous) <= kPitchTolerance_m;
+    if (found) pitch = previous;
+    for (int i = 0; i < kPitchMaxIterations && !found; ++i) {
         const double f = height(pitch);
         if (std::abs(f) <= kPitchTolerance_m) {
             found = true;
             break;
         }
-        const double slope = (height(pitch + kPitchDifferenceStep_rad) -
-                              height(pitch - kPitchDifferenceStep_rad)) /
-                             (2.0 * kPitchDifferenceStep_rad);
+        const double slope = (f - f_previous) / (pitch - previous);
         if (!std::isfinite(slope) || slope == 0.0) break;
+        previous = pitch;
+        f_previous = f;
         pitch -= f / slope;
         if (!std::isfinite(pitch) || std::abs(pitch) > kPitchSearchLimit_rad) break;
     }
     if (!found) return std::nullopt;
 
-    const Pose pose = pose_at(v, roll_rad, steer_rad, pitch);
+    const Pose pose = pose_at(v, fixed, pitch);
     Configuration c;
     c.roll_rad = roll_rad;
     c.steer_rad = steer_rad;

@@ -89,7 +89,7 @@ TEST_P(LinearLimit, MatchesMeijaardK0K2AndErrorFallsLikeTheSquare) {
     // Second order: ten times the angles, a hundred times the error (a factor
     // 30 to 300 allows for the ratio of the second-order coefficients).
     const RelativeErrors big = errors_at(10.0 * roll, 10.0 * steer);
-    for (const auto [small_e, big_e] : {std::pair{e.speed, big.speed}, std::pair{e.radius, big.radius},
+    for (const auto& [small_e, big_e] : {std::pair{e.speed, big.speed}, std::pair{e.radius, big.radius},
                                         std::pair{e.torque, big.torque}}) {
         EXPECT_GT(big_e / small_e, 30.0);
         EXPECT_LT(big_e / small_e, 300.0);

@@ -1,0 +1,119 @@
+// `steadyturn map`: the handling map of seed 001 Figures 12, 15–18 — every
+// steady turn of a roll × steer grid, solved by continuation on all cores
+// (solver/map_solver.hpp) and written as one CSV (io/map_csv.hpp,
+// docs/map.md).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/progress_bar.hpp"
+#include "cli/vehicle_options.hpp"
+#include "io/grid_spec.hpp"
+#include "io/input_error.hpp"
+#include "io/map_csv.hpp"
+#include "io/output_file.hpp"
+#include "io/units.hpp"
+#include "solver/map_solver.hpp"
+
+namespace steadyturn::cli {
+namespace {
+
+// The seed's charts span roll 5–40° and steer 1–6° (seed 001 Figures 12,
+// 16–18). Steps of 0.5° and 0.05° give 71 × 101 points, fine enough for
+// smooth contours and iso-lines yet a fraction of a second to solve.
+constexpr const char* kDefaultRoll_deg = "5:40:0.5";
+constexpr const char* kDefaultSteer_deg = "1:6:0.05";
+// Every point's result is held until the file is written whole (about
+// 0.6 kB each), so a grid is limited to this many points (~0.6 GB).
+constexpr std::size_t kMaxMapPoints = 1'000'000;
+
+struct MapCommandOptions {
+    VehicleOptions vehicle;
+    std::string roll = kDefaultRoll_deg;
+    std::string steer = kDefaultSteer_deg;
+    std::string method = "newton";
+    std::string output;
+    int threads = 0;  // 0: one per core
+};
+
+solver::SolveMethod parse_method(const std::string& text) {
+    if (text == "newton") return solver::SolveMethod::newton;
+    if (text == "fixed-point") return solver::SolveMethod::fixed_point;
+    throw io::InputError("--method: expected newton or fixed-point, got '" + text + "'");
+}
+
+std::vector<double> grid_rad(const std::string& text, const char* option) {
+    std::vector<double> values = io::parse_range(text, option);
+    for (double& value : values) value = io::deg_to_rad(value);
+    return values;
+}
+
+// An argument as the shell would need it: bare when it is plainly safe,
+// else in single quotes.
+std::string shell_word(const std::string& text) {
+    const bool plain = !text.empty() && text.find_first_not_of(
+                                            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                            "0123456789_./:,+-=") == std::string::npos;
+    if (plain) return text;
+    std::string quoted = "'";
+    for (const char ch : text) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return quoted + "'";
+}
+
+// The options that decide the map's content, as a command that remakes it.
+// Threads and the output path are left out: they change nothing in the
+// file, and the file must be the same bytes for any of them.
+std::string content_command(const MapCommandOptions& o) {
+    std::string command = "steadyturn map --bike " + shell_word(o.vehicle.bike);
+    if (!o.vehicle.front.empty()) command += " --front " + shell_word(o.vehicle.front);
+    if (!o.vehicle.rear.empty()) command += " --rear " + shell_word(o.vehicle.rear);
+    command += " --roll " + shell_word(o.roll) + " --steer " + shell_word(o.steer);
+    return command + " --method " + shell_word(o.method);
+}
+
+void run_map_command(const MapCommandOptions& options) {
+    solver::MapOptions map_options;
+    map_options.point.method = parse_method(options.method);
+    if (options.threads < 0) {
+        throw io::InputError("--threads: expected a number of threads >= 1 (0: one per core), got " +
+                             std::to_string(options.threads));
+    }
+    map_options.threads = static_cast<unsigned>(options.threads);
+    const solver::MapGrid grid{grid_rad(options.roll, "--roll"), grid_rad(options.steer, "--steer")};
+    if (grid.size() > kMaxMapPoints) {
+        throw io::InputError("--roll '" + options.roll + "' x --steer '" + options.steer + "': " +
+                             std::to_string(grid.roll_rad.size()) + " x " + std::to_string(grid.steer_rad.size()) +
+                             " points, more than the limit of " + std::to_string(kMaxMapPoints));
+    }
+    const io::LoadedVehicle loaded = load_vehicle(options.vehicle);
+    const io::MapProvenance provenance{content_command(options), io::vehicle_input_files(loaded)};
+
+    std::vector<solver::PointResult> points;
+    {
+        ProgressBar progress("map");
+        map_options.on_row_done = [&progress](std::size_t done, std::size_t total) { progress.update(done, total); };
+        points = solver::solve_map(loaded.vehicle, grid, map_options);
+    }
+    // Written only now, whole (temporary file + rename): an interrupted run
+    // leaves no half map.
+    io::write_output(options.output, [&](std::ostream& out) { io::write_map_csv(out, provenance, points); });
+}
+
+}  // namespace
+
+void register_map_command(CLI::App& app) {
+    auto options = std::make_shared<MapCommandOptions>();
+    CLI::App* cmd = app.add_subcommand("map", "Solve the steady turns of a roll x steer grid (a handling map)");
+    add_vehicle_options(*cmd, options->vehicle);
+    cmd->add_option("--roll", options->roll, "roll angles in degrees, start:end:step")->capture_default_str();
+    cmd->add_option("--steer", options->steer, "steer angles in degrees, start:end:step")->capture_default_str();
+    cmd->add_option("--method", options->method, "newton | fixed-point (the seed's alternation)")
+        ->capture_default_str();
+    cmd->add_option("--threads", options->threads, "worker threads (default 0: one per core)")->capture_default_str();
+    cmd->add_option("-o,--output", options->output, "write the CSV to this file (default: standard output)");
+    cmd->callback([options] { run_map_command(*options); });
+}
+
+}  // namespace steadyturn::cli

@@ -1,0 +1,43 @@
+#pragma once
+// The CSV of `steadyturn map` (docs/map.md): `#` comment lines that say where
+// the map came from, then exactly the columns of `steadyturn point --format
+// csv` (io/point_columns.hpp), one row per grid point in grid order (roll
+// major, steer minor, as solver::MapGrid::index).
+//
+//   # steadyturn 0.1.0 map
+//   # command: steadyturn map --bike params/x.yaml --roll 5:40:0.5 --steer 1:6:0.05 --method newton
+//   # bike: params/x.yaml fnv1a64 0123456789abcdef
+//   # rear_tyre: ...
+//   # front_tyre: ...
+//   status,reason,roll_deg,...
+//
+// Nothing in it depends on how the map was computed (threads, output path),
+// so the same inputs give the same bytes.
+
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "io/vehicle_loader.hpp"
+#include "solver/point_result.hpp"
+
+namespace steadyturn::io {
+
+struct InputFile {
+    std::string role;  // "bike", "rear_tyre", "front_tyre"
+    std::string path;
+    std::string fnv1a64_hex;  // io/file_hash.hpp, taken when the inputs were read
+};
+
+struct MapProvenance {
+    std::string command;  // the options that decide the content
+    std::vector<InputFile> inputs;
+};
+
+// The bike and tyre files a loaded vehicle was read from, hashed now.
+std::vector<InputFile> vehicle_input_files(const LoadedVehicle& loaded);
+
+void write_map_csv(std::ostream& out, const MapProvenance& provenance, std::span<const solver::PointResult> points);
+
+}  // namespace steadyturn::io
