@@ -8,6 +8,8 @@ file(GLOB STEADYTURN_MODEL_SOURCES CONFIGURE_DEPENDS
 add_library(steadyturn_model STATIC ${STEADYTURN_MODEL_SOURCES})
 target_include_directories(steadyturn_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(steadyturn_model PUBLIC Eigen3::Eigen)
+# solver/fit.cpp: derivative-free least squares (no I/O).
+target_link_libraries(steadyturn_model PRIVATE NLopt::nlopt)
 
 # Input and output: YAML parameter files, CSV, formatting. Depends on the core.
 file(GLOB STEADYTURN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)

@@ -11,24 +11,31 @@ namespace {
 // Width of the name column of the table format.
 constexpr int kTableNameWidth = 24;
 
-void write_json(std::ostream& out, const solver::PointResult& p) {
+void write_json_member(std::ostream& out, std::string_view name, const std::string& text, bool is_text, bool last) {
+    out << "  \"" << name << "\": ";
+    if (is_text) {
+        out << '"' << text << '"';
+    } else {
+        out << (text.empty() ? "null" : text);
+    }
+    out << (last ? "\n" : ",\n");
+}
+
+void write_json(std::ostream& out, const solver::PointResult& p, std::span<const LeadingCell> leading) {
     out << "{\n";
+    for (const LeadingCell& c : leading) write_json_member(out, c.name, c.text, c.is_text, false);
     const auto columns = point_columns();
     for (std::size_t k = 0; k < columns.size(); ++k) {
         const Column& c = columns[k];
-        const std::string text = cell(c, p);
-        out << "  \"" << c.name << "\": ";
-        if (c.kind == ColumnKind::text) {
-            out << '"' << text << '"';
-        } else {
-            out << (text.empty() ? "null" : text);
-        }
-        out << (k + 1 < columns.size() ? ",\n" : "\n");
+        write_json_member(out, c.name, cell(c, p), c.kind == ColumnKind::text, k + 1 == columns.size());
     }
     out << "}\n";
 }
 
-void write_table(std::ostream& out, const solver::PointResult& p) {
+void write_table(std::ostream& out, const solver::PointResult& p, std::span<const LeadingCell> leading) {
+    for (const LeadingCell& c : leading) {
+        if (!c.text.empty()) out << std::left << std::setw(kTableNameWidth) << c.name << ' ' << c.text << '\n';
+    }
     for (const Column& c : point_columns()) {
         const std::string text = cell(c, p);
         if (text.empty() && c.kind != ColumnKind::text) continue;
@@ -48,8 +55,12 @@ PointFormat parse_point_format(std::string_view text) {
     throw InputError("--format: expected table, json or csv, got '" + std::string(text) + "'");
 }
 
-void write_point_csv_header(std::ostream& out) {
+void write_point_csv_header(std::ostream& out, std::span<const LeadingCell> leading) {
     bool first = true;
+    for (const LeadingCell& c : leading) {
+        out << (first ? "" : ",") << c.name;
+        first = false;
+    }
     for (const Column& c : point_columns()) {
         out << (first ? "" : ",") << c.name;
         first = false;
@@ -57,8 +68,12 @@ void write_point_csv_header(std::ostream& out) {
     out << '\n';
 }
 
-void write_point_csv_row(std::ostream& out, const solver::PointResult& p) {
+void write_point_csv_row(std::ostream& out, const solver::PointResult& p, std::span<const LeadingCell> leading) {
     bool first = true;
+    for (const LeadingCell& c : leading) {
+        out << (first ? "" : ",") << c.text;
+        first = false;
+    }
     for (const Column& c : point_columns()) {
         out << (first ? "" : ",") << cell(c, p);
         first = false;
@@ -66,13 +81,14 @@ void write_point_csv_row(std::ostream& out, const solver::PointResult& p) {
     out << '\n';
 }
 
-void write_point(std::ostream& out, const solver::PointResult& p, PointFormat format) {
+void write_point(std::ostream& out, const solver::PointResult& p, PointFormat format,
+                 std::span<const LeadingCell> leading) {
     switch (format) {
-        case PointFormat::table: write_table(out, p); break;
-        case PointFormat::json: write_json(out, p); break;
+        case PointFormat::table: write_table(out, p, leading); break;
+        case PointFormat::json: write_json(out, p, leading); break;
         case PointFormat::csv:
-            write_point_csv_header(out);
-            write_point_csv_row(out, p);
+            write_point_csv_header(out, leading);
+            write_point_csv_row(out, p, leading);
             break;
     }
 }

@@ -1,9 +1,13 @@
 #pragma once
 // A point in the three formats of `steadyturn point`: an aligned table for
 // people (speed also in km/h), JSON and CSV carrying every column of
-// io/point_columns.hpp.
+// io/point_columns.hpp. Commands that report a point with context (`trim`:
+// its target; `sweep`: the parameters of a variant) put that context first
+// as leading cells.
 
 #include <ostream>
+#include <span>
+#include <string>
 #include <string_view>
 
 #include "solver/point_result.hpp"
@@ -14,10 +18,19 @@ enum class PointFormat { table, json, csv };
 
 PointFormat parse_point_format(std::string_view text);  // throws InputError
 
-void write_point(std::ostream& out, const solver::PointResult& p, PointFormat format);
+// A named value written before the point's own columns.
+struct LeadingCell {
+    std::string name;
+    std::string text;      // as printed; empty for none (JSON null)
+    bool is_text = false;  // JSON: a quoted string, else a number
+};
 
-// The CSV header line and one row per point (shared with `map`).
-void write_point_csv_header(std::ostream& out);
-void write_point_csv_row(std::ostream& out, const solver::PointResult& p);
+void write_point(std::ostream& out, const solver::PointResult& p, PointFormat format,
+                 std::span<const LeadingCell> leading = {});
+
+// The CSV header line and one row per point (shared with `map`); the leading
+// cells' names head the header, their texts the row.
+void write_point_csv_header(std::ostream& out, std::span<const LeadingCell> leading = {});
+void write_point_csv_row(std::ostream& out, const solver::PointResult& p, std::span<const LeadingCell> leading = {});
 
 }  // namespace steadyturn::io

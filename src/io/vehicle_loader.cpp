@@ -68,7 +68,17 @@ std::string relative_to(const std::string& file, const std::string& target) {
 
 LoadedVehicle load_vehicle_file(const std::string& path, const std::optional<std::string>& rear_tyre,
                                 const std::optional<std::string>& front_tyre) {
-    const StrictMap top = load_yaml_file(path);
+    return load_vehicle(load_yaml_file(path), path, rear_tyre, front_tyre);
+}
+
+LoadedVehicle load_vehicle_text(const std::string& text, const std::string& path,
+                                const std::optional<std::string>& rear_tyre,
+                                const std::optional<std::string>& front_tyre) {
+    return load_vehicle(load_yaml_text(text, path), path, rear_tyre, front_tyre);
+}
+
+LoadedVehicle load_vehicle(const StrictMap& top, const std::string& path, const std::optional<std::string>& rear_tyre,
+                           const std::optional<std::string>& front_tyre) {
     LoadedVehicle out;
     out.file = path;
     vehicle::Vehicle& v = out.vehicle;

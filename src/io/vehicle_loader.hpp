@@ -36,4 +36,17 @@ LoadedVehicle load_vehicle_file(const std::string& path,
                                 const std::optional<std::string>& rear_tyre = std::nullopt,
                                 const std::optional<std::string>& front_tyre = std::nullopt);
 
+// The same from the file's text in memory (e.g. with a value edited by
+// io/vehicle_parameter.hpp); `path` names it in messages and is the folder
+// its tyre paths are relative to.
+LoadedVehicle load_vehicle_text(const std::string& text, const std::string& path,
+                                const std::optional<std::string>& rear_tyre = std::nullopt,
+                                const std::optional<std::string>& front_tyre = std::nullopt);
+
+class StrictMap;
+// The same from a map already read (io/yaml_reader.hpp).
+LoadedVehicle load_vehicle(const StrictMap& top, const std::string& path,
+                           const std::optional<std::string>& rear_tyre = std::nullopt,
+                           const std::optional<std::string>& front_tyre = std::nullopt);
+
 }  // namespace steadyturn::io

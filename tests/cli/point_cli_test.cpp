@@ -8,6 +8,7 @@
 
 #include "io/vehicle_loader.hpp"
 #include "solver/point_solver.hpp"
+#include "support/csv_text.hpp"
 #include "support/files.hpp"
 #include "support/reference_vehicles.hpp"
 #include "support/run_command.hpp"
@@ -16,14 +17,7 @@ namespace steadyturn {
 namespace {
 
 using test::run_command;
-
-std::vector<std::string> split(const std::string& line, char sep) {
-    std::vector<std::string> out;
-    std::stringstream s(line);
-    for (std::string item; std::getline(s, item, sep);) out.push_back(item);
-    if (!line.empty() && line.back() == sep) out.emplace_back();
-    return out;
-}
+using test::split;
 
 // The names the issue and docs promise (docs/point.md).
 const std::vector<std::string> kRequired{

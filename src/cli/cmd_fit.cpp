@@ -1,0 +1,262 @@
+// `steadyturn fit`: adjust named parameters so that the model's trims at the
+// logged segments' roll and speed match the logged steer (and radius)
+// in the least-squares sense (solver/fit.hpp, docs/compare.md), and report
+// how well each value is determined; --write saves the fitted files.
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/log_options.hpp"
+#include "cli/vehicle_options.hpp"
+#include "io/grid_spec.hpp"
+#include "io/input_error.hpp"
+#include "io/number_text.hpp"
+#include "io/output_file.hpp"
+#include "io/units.hpp"
+#include "io/vehicle_variant.hpp"
+#include "io/yaml_edit.hpp"
+#include "solver/compare.hpp"
+#include "solver/fit.hpp"
+
+namespace steadyturn::cli {
+namespace {
+
+// Default bounds: the start value ± this fraction of it (± this much when
+// the start is 0): wide for a scaling factor (0.5 to 1.5) yet inside the
+// sign of every positive parameter.
+constexpr double kDefaultBoundFraction = 0.5;
+
+struct FitCommandOptions {
+    VehicleOptions vehicle;
+    LogCommandOptions log;
+    std::string free;
+    std::string bounds;
+    double radius_weight_deg_per_m = 0.0;
+    std::string algorithm = "bobyqa";
+    std::string write;
+    std::string output;
+};
+
+struct FreeParameter {
+    io::Parameter parameter;
+    double start = 0.0;
+    double lower = 0.0;
+    double upper = 0.0;
+};
+
+std::vector<std::string> split_commas(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        out.push_back(text.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::vector<FreeParameter> free_parameters(const FitCommandOptions& options, const io::VehicleVariants& variants) {
+    std::vector<FreeParameter> out;
+    for (const std::string& name : split_commas(options.free)) {
+        FreeParameter f;
+        f.parameter = io::parse_parameter(name, "--free");
+        for (const FreeParameter& other : out) {
+            if (other.parameter.name == f.parameter.name) throw io::InputError("--free: '" + name + "' given twice");
+        }
+        f.start = variants.value(f.parameter);
+        const double half = f.start == 0.0 ? kDefaultBoundFraction : kDefaultBoundFraction * std::abs(f.start);
+        f.lower = f.start - half;
+        f.upper = f.start + half;
+        out.push_back(f);
+    }
+    if (options.bounds.empty()) return out;
+    for (const std::string& item : split_commas(options.bounds)) {
+        const std::size_t eq = item.find('=');
+        const std::string name = item.substr(0, eq);
+        FreeParameter* target = nullptr;
+        for (FreeParameter& f : out) target = f.parameter.name == name ? &f : target;
+        if (eq == std::string::npos || target == nullptr) {
+            throw io::InputError("--bounds '" + item + "': expected NAME=LOWER:UPPER for a parameter of --free");
+        }
+        const std::string range = item.substr(eq + 1);
+        const std::size_t colon = range.find(':');
+        const std::string option = "--bounds " + name;
+        const double lower = io::parse_list(range.substr(0, colon), option).front();
+        const double upper = colon == std::string::npos ? lower : io::parse_list(range.substr(colon + 1), option).front();
+        if (!(lower < upper) || target->start < lower || target->start > upper) {
+            throw io::InputError("--bounds '" + item + "': expected LOWER:UPPER with LOWER < UPPER around the start " +
+                                 io::format_number(target->start));
+        }
+        target->lower = lower;
+        target->upper = upper;
+    }
+    return out;
+}
+
+std::vector<io::Assignment> assignments(const std::vector<FreeParameter>& free, const Eigen::VectorXd& x) {
+    std::vector<io::Assignment> out;
+    for (std::size_t i = 0; i < free.size(); ++i) out.push_back({free[i].parameter, x[static_cast<Eigen::Index>(i)]});
+    return out;
+}
+
+// The residuals of the segments at the vehicle `v`: steer in degrees, then
+// (weighted) radius in degree-equivalents.
+Eigen::VectorXd residuals(const vehicle::Vehicle& v, const std::vector<solver::SegmentMeasurement>& segments,
+                          double radius_weight) {
+    std::vector<double> r;
+    for (const solver::SegmentMeasurement& m : segments) {
+        const solver::SegmentComparison c = solver::compare_segment(v, m);
+        r.push_back(io::rad_to_deg(c.steer_residual_rad));
+        if (radius_weight > 0.0 && std::isfinite(m.radius_m)) r.push_back(radius_weight * c.radius_residual_m);
+    }
+    return Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+}
+
+// A path as a plain YAML scalar where it can be one, else double-quoted.
+std::string yaml_path(const std::string& path) {
+    if (path.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./-") ==
+        std::string::npos) {
+        return path;
+    }
+    std::string quoted = "\"";
+    for (const char c : path) quoted += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+    return quoted + "\"";
+}
+
+// DIR/<tyre files with fitted values>, DIR/<bike file> naming them (and the
+// other tyre by its path from DIR), so that --bike DIR/<bike file> runs the
+// fitted motorcycle.
+void write_fitted_files(const std::string& dir, const io::VehicleVariants& variants,
+                        const std::vector<io::Assignment>& fitted) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (!fs::is_directory(dir)) throw io::InputError("--write '" + dir + "': cannot create the directory");
+    const io::LoadedVehicle& base = variants.base();
+    const bool same_name =
+        fs::path(base.rear_tyre_file).filename() == fs::path(base.front_tyre_file).filename();
+    std::string bike = variants.bike_text(fitted);
+    for (const auto& [scope, file, key] : {std::tuple{io::ParameterScope::rear, base.rear_tyre_file, "tyres.rear"},
+                                           std::tuple{io::ParameterScope::front, base.front_tyre_file, "tyres.front"}}) {
+        bool fitted_here = false;
+        for (const io::Assignment& a : fitted) fitted_here = fitted_here || a.parameter.scope == scope;
+        std::string reference = fs::relative(fs::absolute(file), fs::absolute(dir)).string();
+        if (fitted_here) {
+            const std::string name =
+                (same_name ? std::string(scope == io::ParameterScope::rear ? "rear-" : "front-") : std::string()) +
+                fs::path(file).filename().string();
+            const std::string text = variants.tyre_text(scope, fitted);
+            io::write_output((fs::path(dir) / name).string(), [&](std::ostream& out) { out << text; });
+            reference = name;
+        }
+        bike = io::replace_yaml_scalar(bike, base.file, key, yaml_path(reference));
+    }
+    io::write_output((fs::path(dir) / fs::path(base.file).filename()).string(), [&](std::ostream& out) { out << bike; });
+}
+
+void write_report(std::ostream& out, const solver::FitResult& r, const std::vector<FreeParameter>& free,
+                  std::size_t segments, const FitCommandOptions& options) {
+    const double n = static_cast<double>(r.residuals.size());
+    out << "# fit: " << (options.algorithm == "bobyqa" ? "LN_BOBYQA" : "LN_NELDERMEAD") << ", stop " << r.stop_reason
+        << ", " << r.evaluations << " residual evaluations\n";
+    out << "# segments: " << segments << ", residuals: " << r.residuals.size() << ", parameters: " << free.size()
+        << (options.radius_weight_deg_per_m > 0.0
+                ? ", radius weight " + io::format_number(options.radius_weight_deg_per_m) + " deg/m"
+                : std::string())
+        << "\n";
+    out << "# ssr_start_deg2: " << io::format_number(r.ssr_start) << ", ssr_deg2: " << io::format_number(r.ssr) << "\n";
+    out << "# rms_start_deg: " << io::format_number(std::sqrt(r.ssr_start / n))
+        << ", rms_deg: " << io::format_number(std::sqrt(r.ssr / n)) << "\n";
+    out << "# sigma_deg: " << (std::isfinite(r.sigma) ? io::format_number(r.sigma) : "undetermined (n <= p)") << "\n";
+    out << "parameter,start,fitted,lower,upper,standard_error";
+    for (const FreeParameter& f : free) out << ",correlation_" << f.parameter.name;
+    out << '\n';
+    auto number = [](double x) { return std::isfinite(x) ? io::format_number(x) : std::string{}; };
+    for (std::size_t i = 0; i < free.size(); ++i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        out << free[i].parameter.name << ',' << number(free[i].start) << ',' << number(r.x[k]) << ','
+            << number(free[i].lower) << ',' << number(free[i].upper) << ',' << number(r.standard_error[k]);
+        for (Eigen::Index j = 0; j < r.x.size(); ++j) out << ',' << number(r.correlation(k, j));
+        out << '\n';
+    }
+}
+
+void run_fit_command(const FitCommandOptions& options) {
+    solver::FitOptions fit_options;
+    if (options.algorithm == "nelder-mead") {
+        fit_options.algorithm = solver::FitAlgorithm::nelder_mead;
+    } else if (options.algorithm != "bobyqa") {
+        throw io::InputError("--algorithm: expected bobyqa or nelder-mead, got '" + options.algorithm + "'");
+    }
+    if (!(options.radius_weight_deg_per_m >= 0.0)) {
+        throw io::InputError("--radius-weight: expected a number >= 0, got " +
+                             io::format_number(options.radius_weight_deg_per_m));
+    }
+    auto optional = [](const std::string& s) { return s.empty() ? std::nullopt : std::optional<std::string>(s); };
+    const io::VehicleVariants variants(options.vehicle.bike, optional(options.vehicle.rear),
+                                       optional(options.vehicle.front));
+    const std::vector<FreeParameter> free = free_parameters(options, variants);
+    solver::FitProblem problem;
+    const auto p = static_cast<Eigen::Index>(free.size());
+    problem.start.resize(p);
+    problem.lower.resize(p);
+    problem.upper.resize(p);
+    for (Eigen::Index i = 0; i < p; ++i) {
+        const FreeParameter& f = free[static_cast<std::size_t>(i)];
+        problem.start[i] = f.start;
+        problem.lower[i] = f.lower;
+        problem.upper[i] = f.upper;
+        // Both bounds must be values the parameter may take.
+        for (const double bound : {f.lower, f.upper}) variants.with(std::vector{io::Assignment{f.parameter, bound}});
+    }
+
+    // The segments that the start values can trim; the others cannot inform the fit.
+    std::vector<solver::SegmentMeasurement> segments;
+    for (const solver::SegmentMeasurement& m : read_segments(options.log)) {
+        if (solver::compare_segment(variants.base().vehicle, m).trim.status == solver::TrimStatus::trimmed) {
+            segments.push_back(m);
+        }
+    }
+    if (segments.empty()) throw io::InputError(options.log.log + ": no segment that the model can trim to fit");
+
+    problem.residuals = [&](const Eigen::VectorXd& x) {
+        try {
+            return residuals(variants.with(assignments(free, x)).vehicle, segments, options.radius_weight_deg_per_m);
+        } catch (const io::InputError&) {
+            // A value outside its rule (e.g. a Hessian step past a bound).
+            return Eigen::VectorXd(Eigen::VectorXd::Constant(1, solver::kNaN));
+        }
+    };
+    const solver::FitResult result = solver::fit_least_squares(problem, fit_options);
+    io::write_output(options.output,
+                     [&](std::ostream& out) { write_report(out, result, free, segments.size(), options); });
+    if (!options.write.empty()) write_fitted_files(options.write, variants, assignments(free, result.x));
+}
+
+}  // namespace
+
+void register_fit_command(CLI::App& app) {
+    auto options = std::make_shared<FitCommandOptions>();
+    CLI::App* cmd = app.add_subcommand("fit", "Fit parameters to a logged run's steady cornering segments");
+    add_vehicle_options(*cmd, options->vehicle);
+    add_log_options(*cmd, options->log);
+    cmd->add_option("--free", options->free, "parameters to fit, e.g. front.LKYC,rear.LKYC (as sweep --set takes)")
+        ->required();
+    cmd->add_option("--bounds", options->bounds,
+                    "NAME=LOWER:UPPER,... (default: start value +- 50 %, +- 0.5 when it is 0)");
+    cmd->add_option("--radius-weight", options->radius_weight_deg_per_m,
+                    "also fit the logged radius, a residual of 1 m counting as this many degrees of steer "
+                    "(0: steer only)")
+        ->capture_default_str();
+    cmd->add_option("--algorithm", options->algorithm, "bobyqa | nelder-mead (NLopt LN_BOBYQA, LN_NELDERMEAD)")
+        ->capture_default_str();
+    cmd->add_option("--write", options->write, "write the fitted parameter files to this directory");
+    cmd->add_option("-o,--output", options->output, "write the report to this file (default: standard output)");
+    cmd->callback([options] { run_fit_command(*options); });
+}
+
+}  // namespace steadyturn::cli

@@ -1,0 +1,113 @@
+#include "solver/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace steadyturn::solver {
+namespace {
+
+struct MeanSpread {
+    double mean = kNaN;
+    double spread = kNaN;
+};
+
+MeanSpread over(const std::vector<double>& x, const Segment& s) {
+    if (x.empty()) return {};
+    double sum = 0.0;
+    double lo = x[s.first];
+    double hi = x[s.first];
+    for (std::size_t k = s.first; k <= s.last; ++k) {
+        sum += x[k];
+        lo = std::min(lo, x[k]);
+        hi = std::max(hi, x[k]);
+    }
+    return {sum / static_cast<double>(s.last - s.first + 1), hi - lo};
+}
+
+ResidualStatistics statistics(const std::vector<SegmentComparison>& comparisons,
+                              double SegmentComparison::*residual) {
+    ResidualStatistics out;
+    double sum = 0.0;
+    double sum_squares = 0.0;
+    for (const SegmentComparison& c : comparisons) {
+        const double r = c.*residual;
+        if (!std::isfinite(r)) continue;
+        ++out.count;
+        sum += r;
+        sum_squares += r * r;
+    }
+    if (out.count > 0) {
+        out.mean = sum / static_cast<double>(out.count);
+        out.rms = std::sqrt(sum_squares / static_cast<double>(out.count));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<SegmentMeasurement> measure_segments(const LogSamples& log, const std::vector<Segment>& segments) {
+    std::vector<SegmentMeasurement> out;
+    for (const Segment& s : segments) {
+        SegmentMeasurement m;
+        m.segment = s;
+        m.start_s = log.time_s[s.first];
+        m.end_s = log.time_s[s.last];
+        const MeanSpread roll = over(log.roll_rad, s);
+        const MeanSpread steer = over(log.steer_rad, s);
+        const MeanSpread speed = over(log.speed_mps, s);
+        m.roll_rad = roll.mean;
+        m.roll_spread_rad = roll.spread;
+        m.steer_rad = steer.mean;
+        m.steer_spread_rad = steer.spread;
+        m.speed_mps = speed.mean;
+        m.speed_spread_mps = speed.spread;
+        m.radius_m = over(log.radius_m, s).mean;
+        m.yaw_rate_radps = over(log.yaw_rate_radps, s).mean;
+        m.lateral_acceleration_mps2 = over(log.lateral_acceleration_mps2, s).mean;
+        out.push_back(m);
+    }
+    return out;
+}
+
+SegmentComparison compare_segment(const vehicle::Vehicle& v, const SegmentMeasurement& m,
+                                  const TrimOptions& options) {
+    SegmentComparison c;
+    c.measured = m;
+    TrimTarget target;
+    target.speed_mps = m.speed_mps;
+    target.roll_rad = m.roll_rad;
+    c.trim = trim(v, target, options);
+    if (c.trim.status != TrimStatus::trimmed) return c;
+    const PointResult& p = c.trim.point;
+    c.steer_residual_rad = m.steer_rad - p.steer_rad;
+    // NaN (no channel) stays NaN.
+    c.radius_residual_m = std::abs(m.radius_m) - p.radius_m;
+    c.yaw_rate_residual_radps = std::abs(m.yaw_rate_radps) - std::abs(p.yaw_rate_radps);
+    c.predicted_lateral_acceleration_mps2 = p.lateral_acceleration_g * v.gravity_mps2;
+    c.lateral_acceleration_residual_mps2 =
+        std::abs(m.lateral_acceleration_mps2) - std::abs(c.predicted_lateral_acceleration_mps2);
+    return c;
+}
+
+std::vector<SegmentComparison> compare_segments(const vehicle::Vehicle& v,
+                                                const std::vector<SegmentMeasurement>& measured,
+                                                const TrimOptions& options) {
+    std::vector<SegmentComparison> out;
+    out.reserve(measured.size());
+    for (const SegmentMeasurement& m : measured) out.push_back(compare_segment(v, m, options));
+    return out;
+}
+
+CompareSummary summarise(const std::vector<SegmentComparison>& comparisons) {
+    CompareSummary s;
+    s.segments = comparisons.size();
+    for (const SegmentComparison& c : comparisons) s.trimmed += c.trim.status == TrimStatus::trimmed ? 1 : 0;
+    s.steer_rad = statistics(comparisons, &SegmentComparison::steer_residual_rad);
+    s.radius_m = statistics(comparisons, &SegmentComparison::radius_residual_m);
+    s.yaw_rate_radps = statistics(comparisons, &SegmentComparison::yaw_rate_residual_radps);
+    s.lateral_acceleration_mps2 = statistics(comparisons, &SegmentComparison::lateral_acceleration_residual_mps2);
+    return s;
+}
+
+}  // namespace steadyturn::solver

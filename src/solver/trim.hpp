@@ -1,0 +1,78 @@
+#pragma once
+// Trim: the roll φ and steer δ of a steady turn given by two of speed V,
+// radius R and roll φ. The point solver maps (φ, δ) to (V, R, ...) (MODEL.md
+// §6); trim inverts it as an outer root problem solved by the damped Newton
+// of solver/newton.hpp with a forward-difference Jacobian over warm-started
+// solve_point calls:
+//
+//   speed + radius:  (φ, δ) ↦ ((V − V*)/V*, (R − R*)/R*)
+//   speed + roll:    δ ↦ (V − V*)/V*        (φ = φ* fixed)
+//   radius + roll:   δ ↦ (R − R*)/R*        (φ = φ* fixed)
+//
+// Converged means the 2-norm of these relative errors is below 1e-10.
+// A target the vehicle cannot reach (beyond the tyres' grip, or a roll too
+// small for the speed) is a result, not an error: status no_trim with the
+// reason of the point that failed, or not_converged.
+
+#include <optional>
+#include <string>
+
+#include "solver/newton.hpp"
+#include "solver/point_result.hpp"
+#include "solver/point_solver.hpp"
+#include "vehicle/vehicle.hpp"
+
+namespace steadyturn::solver {
+
+// Exactly two of the three are given. Speed and radius are magnitudes; the
+// sense of the turn is the sign of the roll when given, else `left`.
+struct TrimTarget {
+    std::optional<double> speed_mps;
+    std::optional<double> radius_m;
+    std::optional<double> roll_rad;
+    bool left = false;  // speed + radius only: a left-hand turn (φ, δ < 0)
+};
+
+enum class TrimStatus { trimmed, no_trim, not_converged };
+
+std::string_view to_string(TrimStatus s);
+
+struct TrimOptions {
+    PointOptions point;
+    // Outer Newton on the relative errors of V and R: 1e-10 is the trim
+    // tolerance; one polish step takes it to the point solver's round-off.
+    // Each trial step costs N + 1 point solves, so a step is halved at most
+    // 12 times (to 1/4096): a target that needs more is out of reach.
+    NewtonOptions newton{.residual_tolerance = 1e-10, .max_iterations = 30, .polish_steps = 1, .max_backtracks = 12};
+    // Forward-difference step in φ and δ. The point is solved to ~1e-16
+    // (round-off), so the difference quotient carries ~1e-16/h relative
+    // noise and O(h) truncation: 1e-7 rad balances them at ~1e-8, ample for
+    // Newton's convergence (the answer's accuracy is set by the residual).
+    double difference_step_rad = 1e-7;
+    // When the first guess has no steady turn (e.g. a thick-tyre roll beyond
+    // the guess), it is pulled towards upright by this factor at most this
+    // many times, looking for a solved start.
+    double guess_shrink = 0.8;
+    int guess_attempts = 6;
+};
+
+struct TrimResult {
+    TrimStatus status = TrimStatus::not_converged;
+    // Why there is no trim: for no_trim the reason of the point met that has
+    // no steady turn (MODEL.md §6, e.g. "tyre_saturated_rear"; that of the
+    // first guess when it failed, else the last), for not_converged the
+    // outer Newton's stop ("max_iterations"). Empty when trimmed.
+    std::string reason;
+    TrimTarget target;
+    PointResult point;  // at the trimmed (φ, δ); for no_trim the failed point of `reason`
+    double speed_error_rel = kNaN;   // (V − V*)/V* of `point`, when V* is a target
+    double radius_error_rel = kNaN;  // (R − R*)/R*
+    int iterations = 0;              // outer Newton iterations
+    int point_solves = 0;            // solve_point calls
+};
+
+// Throws std::invalid_argument unless exactly two of the target's values are
+// given, speed and radius > 0 and roll ≠ 0 and finite.
+TrimResult trim(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& options = {});
+
+}  // namespace steadyturn::solver
