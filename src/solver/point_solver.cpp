@@ -188,11 +188,60 @@ std::optional<State> rigid_solve(const vehicle::Vehicle& v, const vehicle::Confi
     return x;
 }
 
+PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
+                             const PointOptions& options, const equilibrium::State* warm_start,
+                             equilibrium::Jacobian* inverse_jacobian);
+
+// The point at `steer_rad` reached by marching in steer from the borrowed
+// small steer of the roll's sense, each step warm-started from the last; the
+// first step that fails ends the march and its result is returned.
+PointResult steer_continuation(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
+                               const PointOptions& options) {
+    PointOptions inner = options;
+    inner.steer_continuation = false;  // no recursion
+    const double start = std::copysign(options.borrowed_steer_rad, roll_rad);
+    const int steps = std::clamp(
+        static_cast<int>(std::ceil(std::abs(steer_rad - start) / options.continuation_step_rad)), 1,
+        options.max_continuation_steps);
+    PointResult p = solve_point(v, roll_rad, start, inner);
+    int evaluations = p.residual_evaluations;
+    for (int k = 1; k <= steps && p.status == PointStatus::solved; ++k) {
+        const double steer = k == steps ? steer_rad : start + (steer_rad - start) * k / steps;
+        const State from = p.solution;
+        p = solve_point(v, roll_rad, steer, inner, &from);
+        evaluations += p.residual_evaluations;
+    }
+    p.residual_evaluations = evaluations;
+    return p;
+}
+
 }  // namespace
 
 PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
                         const PointOptions& options, const equilibrium::State* warm_start,
                         equilibrium::Jacobian* inverse_jacobian) {
+    PointResult out = solve_from_start(v, roll_rad, steer_rad, options, warm_start, inverse_jacobian);
+    const bool cold = warm_start == nullptr || !warm_start->allFinite();
+    const bool retry = out.status == PointStatus::not_converged ||
+                       (out.status == PointStatus::no_steady_turn &&
+                        (out.reason == NoTurnReason::omega_squared_nonpositive ||
+                         out.reason == NoTurnReason::tyre_saturated_rear ||
+                         out.reason == NoTurnReason::tyre_saturated_front));
+    if (!cold || !retry || !options.steer_continuation || roll_rad == 0.0 || all_rigid(v)) return out;
+    PointResult marched = steer_continuation(v, roll_rad, steer_rad, options);
+    marched.residual_evaluations += out.residual_evaluations;
+    if (marched.status != PointStatus::solved || marched.steer_rad != steer_rad) {
+        out.residual_evaluations = marched.residual_evaluations;
+        return out;
+    }
+    return marched;
+}
+
+namespace {
+
+PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
+                             const PointOptions& options, const equilibrium::State* warm_start,
+                             equilibrium::Jacobian* inverse_jacobian) {
     using namespace equilibrium;
     PointResult out;
     out.roll_rad = roll_rad;
@@ -271,6 +320,8 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
     if (inverse_jacobian != nullptr) *inverse_jacobian = inverse;
     return out;
 }
+
+}  // namespace
 
 std::string_view to_string(PointStatus s) {
     switch (s) {

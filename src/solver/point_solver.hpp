@@ -25,6 +25,13 @@ struct PointOptions {
     // MODEL.md §6: at zero steer the rigid guess has no turn centre; borrow
     // the solution at this small steer (same sense as the roll) instead.
     double borrowed_steer_rad = 0.5 * 3.14159265358979323846 / 180.0;
+    // A cold start that finds no turn is retried by continuation in steer from
+    // the borrowed steer, in steps of at most this size: countersteered turns
+    // held by camber force (δ of the other sense than φ) are out of the rigid
+    // guess's reach but next to solved ones (docs/model-choices.md).
+    bool steer_continuation = true;
+    double continuation_step_rad = 0.5 * 3.14159265358979323846 / 180.0;
+    int max_continuation_steps = 40;
 };
 
 // `warm_start` (optional): the unknowns of an already solved neighbour.

@@ -136,6 +136,22 @@ TEST(DefaultBikeNoTurn, CountersteerHasNoSteadyTurn) {
     EXPECT_FALSE(std::isnan(p.kinematic_steer_rad));  // geometry is always given
 }
 
+// A countersteered turn held by camber force: out of the rigid guess's
+// reach (it needs Ω² ≤ 0 there), found by continuation in steer, and a true
+// equilibrium by the §9 checks.
+TEST(DefaultBikeCountersteer, CamberForceHoldsACountersteeredTurn) {
+    const auto v = default_bike();
+    const auto p = solver::solve_point(v, deg(40.0), deg(-1.0));
+    ASSERT_EQ(p.status, PointStatus::solved);
+    EXPECT_GT(p.yaw_rate_radps, 0.0);  // still a right turn, into the lean
+    EXPECT_LT(p.check_force_rel, 1e-9);
+    EXPECT_LT(p.check_moment_rel, 1e-9);
+    EXPECT_LT(p.check_power_rel, 1e-9);
+    solver::PointOptions no_march;
+    no_march.steer_continuation = false;
+    EXPECT_EQ(solver::solve_point(v, deg(40.0), deg(-1.0), no_march).status, PointStatus::no_steady_turn);
+}
+
 // 62° needs |F/N| ≈ tan 62° ≈ 1.9, beyond the tyres' grip (D_y ≤ 1.3 F_z).
 TEST(DefaultBikeNoTurn, RollBeyondGripSaturatesATyre) {
     const auto p = solver::solve_point(default_bike(), deg(62.0), deg(2.0));
