@@ -6,6 +6,7 @@ script's folder on sys.path.
 """
 
 import csv
+import math
 import sys
 
 EXIT_BAD_INPUT = 2
@@ -40,6 +41,52 @@ def read_numeric_rows(path, columns, what="CSV"):
     if not rows:
         raise InputProblem(f"{path}: no data rows")
     return rows
+
+
+def read_commented_csv(path, what):
+    """A steadyturn CSV whose header may follow '#' comment lines (maps,
+    segments): (fieldnames, [(line_number, row of text)], comment lines).
+    Rows with too few or too many cells are an InputProblem."""
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            numbered = list(enumerate(handle, start=1))
+    except OSError as error:
+        raise InputProblem(f"{path}: {error.strerror}") from None
+    except UnicodeDecodeError as error:
+        raise InputProblem(f"{path}: malformed CSV ({error})") from None
+    lines = [(n, line) for n, line in numbered if not line.startswith("#")]
+    comments = [line for _, line in numbered if line.startswith("#")]
+    if not lines or not lines[0][1].strip():
+        raise InputProblem(f"{path}: empty file (expected a {what})")
+    try:
+        reader = csv.DictReader(line for _, line in lines)
+        names = reader.fieldnames or []
+        rows = []
+        for (line_number, _), row in zip(lines[1:], reader):
+            if None in row or any(v is None for v in row.values()):
+                raise InputProblem(f"{path}:{line_number}: malformed row ({len(names)} columns expected)")
+            rows.append((line_number, row))
+    except csv.Error as error:
+        raise InputProblem(f"{path}: malformed CSV ({error})") from None
+    return names, rows, comments
+
+
+def require_columns(path, names, columns, what=None):
+    """An InputProblem naming the columns missing from `names`, if any."""
+    missing = [c for c in columns if c not in names]
+    if missing:
+        expected = f" (expected a {what})" if what else ""
+        raise InputProblem(f"{path}: missing column(s) {', '.join(missing)}{expected}")
+
+
+def cell_number(text, path, line_number, column):
+    """A CSV cell as a float; empty cells (no number for the point) are NaN."""
+    if text is None or text == "":
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        raise InputProblem(f"{path}:{line_number}: column {column}: expected a number, got '{text}'") from None
 
 
 def pyplot():

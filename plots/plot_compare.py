@@ -17,11 +17,10 @@ exit status 2.
 """
 
 import argparse
-import csv
 import math
 import sys
 
-from plot_common import InputProblem, pyplot, run, save_figure
+from plot_common import InputProblem, cell_number, pyplot, read_commented_csv, require_columns, run, save_figure
 
 MAP_COLUMNS = ("status", "roll_deg", "steer_deg", "speed_kmh", "radius_m")
 SEGMENT_COLUMNS = ("segment", "roll_deg", "speed_kmh", "steer_meas_deg", "steer_pred_deg")
@@ -35,46 +34,21 @@ FIGURE_SIZE_IN = (8.0, 6.0)
 DPI = 120
 
 
-def read_csv(path, required):
-    """Rows after the `#` comment lines, as dicts of text (the map's status is
-    text, its unsolved cells empty), checked for the required columns."""
-    try:
-        with open(path, newline="", encoding="utf-8") as handle:
-            lines = [line for line in handle if not line.startswith("#")]
-    except OSError as error:
-        raise InputProblem(f"{path}: {error.strerror}") from None
-    except UnicodeDecodeError as error:
-        raise InputProblem(f"{path}: not text ({error.reason})") from None
-    reader = csv.DictReader(lines)
-    if reader.fieldnames is None:
-        raise InputProblem(f"{path}: empty file (expected a header row)")
-    missing = [c for c in required if c not in reader.fieldnames]
-    if missing:
-        raise InputProblem(f"{path}: missing column(s) {', '.join(missing)}")
-    try:
-        return list(reader)
-    except csv.Error as error:
-        raise InputProblem(f"{path}: malformed CSV ({error})") from None
-
-
-def number(row, column, path):
-    """The cell as a float; NaN when empty (no such value)."""
-    text = row[column]
-    if text is None or text == "":
-        return math.nan
-    try:
-        return float(text)
-    except ValueError:
-        raise InputProblem(f"{path}: column {column}: expected a number, got '{text}'") from None
+def read_csv(path, required, what):
+    """(line number, row of text) after the '#' comment lines, checked for the
+    required columns (the map's status is text, its unsolved cells empty)."""
+    names, rows, _ = read_commented_csv(path, what)
+    require_columns(path, names, required)
+    return rows
 
 
 def map_points(path):
     """(roll, steer, speed, radius) of the map's solved points."""
     points = []
-    for row in read_csv(path, MAP_COLUMNS):
+    for line_number, row in read_csv(path, MAP_COLUMNS, "CSV of steadyturn map"):
         if row["status"] != "solved":
             continue
-        point = tuple(number(row, c, path) for c in MAP_COLUMNS[1:])
+        point = tuple(cell_number(row[c], path, line_number, c) for c in MAP_COLUMNS[1:])
         if all(math.isfinite(v) for v in point):
             points.append(point)
     if len(points) < MIN_MAP_POINTS:
@@ -85,13 +59,14 @@ def map_points(path):
 def segments(path):
     """(label, roll, measured steer, predicted steer, speed) of each segment."""
     out = []
-    for row in read_csv(path, SEGMENT_COLUMNS):
-        roll = number(row, "roll_deg", path)
-        measured = number(row, "steer_meas_deg", path)
+    for line_number, row in read_csv(path, SEGMENT_COLUMNS, "CSV of steadyturn compare segments"):
+        roll = cell_number(row["roll_deg"], path, line_number, "roll_deg")
+        measured = cell_number(row["steer_meas_deg"], path, line_number, "steer_meas_deg")
         if not (math.isfinite(roll) and math.isfinite(measured)):
             raise InputProblem(f"{path}: segment {row['segment']}: no measured roll or steer")
-        out.append((row["segment"], roll, measured, number(row, "steer_pred_deg", path),
-                    number(row, "speed_kmh", path)))
+        out.append((row["segment"], roll, measured,
+                    cell_number(row["steer_pred_deg"], path, line_number, "steer_pred_deg"),
+                    cell_number(row["speed_kmh"], path, line_number, "speed_kmh")))
     if not out:
         raise InputProblem(f"{path}: no segments")
     return out

@@ -23,11 +23,10 @@ line on stderr, with exit status 2.
 """
 
 import argparse
-import csv
 import math
 import sys
 
-from plot_common import InputProblem, pyplot, run, save_figure
+from plot_common import InputProblem, cell_number, pyplot, read_commented_csv, require_columns, run, save_figure
 
 FIGURE_SIZE_IN = (8.0, 6.0)
 DPI = 120
@@ -85,16 +84,6 @@ def label_of(column):
     return column.replace("_", " ")
 
 
-def number(text, path, line_number, column):
-    """A CSV cell as a float; empty cells (no number for the point) are NaN."""
-    if text == "":
-        return math.nan
-    try:
-        return float(text)
-    except ValueError:
-        raise InputProblem(f"{path}:{line_number}: column {column}: expected a number, got '{text}'") from None
-
-
 class Map:
     """A complete roll x steer grid of one column set, read from a map CSV."""
 
@@ -137,40 +126,22 @@ class Map:
 
 def read_rows(path, columns):
     """The data rows (after the '#' comment lines) with the grid and `columns` as floats."""
-    try:
-        with open(path, newline="", encoding="utf-8") as handle:
-            numbered = list(enumerate(handle, start=1))
-        lines = [(n, line) for n, line in numbered if not line.startswith("#")]
-        comments = [line for _, line in numbered if line.startswith("#")]
-    except OSError as error:
-        raise InputProblem(f"{path}: {error.strerror}") from None
-    except UnicodeDecodeError as error:
-        raise InputProblem(f"{path}: malformed CSV ({error})") from None
-    if not lines or not lines[0][1].strip():
-        raise InputProblem(f"{path}: empty file (expected a CSV of steadyturn map)")
-    try:
-        reader = csv.DictReader(line for _, line in lines)
-        names = reader.fieldnames or []
-        missing = [c for c in GRID_COLUMNS + LINE_COLUMNS if c not in names]
-        if missing:
-            raise InputProblem(f"{path}: missing column(s) {', '.join(missing)} (expected a CSV of steadyturn map)")
-        unknown = [c for c in columns if c not in names]
-        if unknown:
-            raise InputProblem(f"{path}: unknown column '{unknown[0]}'")
-        text = [c for c in columns if c in TEXT_COLUMNS]
-        if text:
-            raise InputProblem(f"{path}: column '{text[0]}' is text, not a number")
-        rows = []
-        for (line_number, _), row in zip(lines[1:], reader):
-            if None in row or any(v is None for v in row.values()):
-                raise InputProblem(f"{path}:{line_number}: malformed row ({len(names)} columns expected)")
-            parsed = {c: number(row[c], path, line_number, c) for c in ("roll_deg", "steer_deg") + tuple(columns)}
-            if not (math.isfinite(parsed["roll_deg"]) and math.isfinite(parsed["steer_deg"])):
-                raise InputProblem(f"{path}:{line_number}: roll_deg and steer_deg must be numbers")
-            parsed["solved"] = row["status"] == "solved"
-            rows.append(parsed)
-    except csv.Error as error:
-        raise InputProblem(f"{path}: malformed CSV ({error})") from None
+    what = "CSV of steadyturn map"
+    names, table, comments = read_commented_csv(path, what)
+    require_columns(path, names, GRID_COLUMNS + LINE_COLUMNS, what)
+    unknown = [c for c in columns if c not in names]
+    if unknown:
+        raise InputProblem(f"{path}: unknown column '{unknown[0]}'")
+    text = [c for c in columns if c in TEXT_COLUMNS]
+    if text:
+        raise InputProblem(f"{path}: column '{text[0]}' is text, not a number")
+    rows = []
+    for line_number, row in table:
+        parsed = {c: cell_number(row[c], path, line_number, c) for c in ("roll_deg", "steer_deg") + tuple(columns)}
+        if not (math.isfinite(parsed["roll_deg"]) and math.isfinite(parsed["steer_deg"])):
+            raise InputProblem(f"{path}:{line_number}: roll_deg and steer_deg must be numbers")
+        parsed["solved"] = row["status"] == "solved"
+        rows.append(parsed)
     if not rows:
         raise InputProblem(f"{path}: no data rows")
     return rows, comments
