@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <vector>
 
 namespace steadyturn::equilibrium {
 namespace {
@@ -15,10 +14,16 @@ struct Load {
     Vector3d force, point, moment, point_velocity;
 };
 
+// At most two external loads a body: gravity, then aerodynamics (rear frame)
+// or the tyre (wheels).
 struct BodyView {
     double mass;
     Vector3d centre, velocity, angular_velocity, momentum;  // H about its own centre
-    std::vector<Load> loads;
+    std::array<Load, 2> load_array{};
+    int load_count = 0;
+    void add(const Load& l) { load_array[load_count++] = l; }
+    const Load* begin() const { return load_array.data(); }
+    const Load* end() const { return load_array.data() + load_count; }
 };
 
 Vector3d wheel_momentum(const vehicle::Wheel& w, const Vector3d& axis, const Vector3d& omega) {
@@ -36,8 +41,8 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
 
     std::array<BodyView, 4> bodies;
     auto frame = [&](double m, const Vector3d& centre, const Eigen::Matrix3d& inertia) {
-        BodyView b{m, centre, velocity(centre), yaw, inertia * yaw, {}};
-        b.loads.push_back({m * g * kDown, centre, Vector3d::Zero(), b.velocity});
+        BodyView b{m, centre, velocity(centre), yaw, inertia * yaw, {}, 0};
+        b.add({m * g * kDown, centre, Vector3d::Zero(), b.velocity});
         return b;
     };
     bodies[0] = frame(v.rear_frame.mass_kg, c.rear_frame_centre_m, c.rear_frame_inertia_kgm2);
@@ -47,7 +52,7 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
         const double q = 0.5 * v.aero.air_density_kgpm3 * u.norm();
         const Vector3d drag = -q * v.aero.drag_area_m2 * u;
         const Vector3d lift = -q * u.norm() * v.aero.lift_area_m2 * kDown;
-        bodies[0].loads.push_back({drag + lift, c.centre_of_pressure_m, Vector3d::Zero(), u});
+        bodies[0].add({drag + lift, c.centre_of_pressure_m, Vector3d::Zero(), u});
     }
     const std::array<const vehicle::WheelPose*, 2> pose{&c.rear, &c.front};
     const std::array<const vehicle::Wheel*, 2> wheel{&v.rear_wheel, &v.front_wheel};
@@ -56,8 +61,8 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
         const vehicle::WheelPose& p = *pose[i];
         const Vector3d omega = yaw + rep[i]->spin_radps * p.spin_axis;
         BodyView b{wheel[i]->mass_kg, p.centre_m, velocity(p.centre_m), omega,
-                   wheel_momentum(*wheel[i], p.spin_axis, omega), {}};
-        b.loads.push_back({b.mass * g * kDown, p.centre_m, Vector3d::Zero(), b.velocity});
+                   wheel_momentum(*wheel[i], p.spin_axis, omega), {}, 0};
+        b.add({b.mass * g * kDown, p.centre_m, Vector3d::Zero(), b.velocity});
         const Vector3d tyre_force = rep[i]->longitudinal_N * p.heading + rep[i]->lateral_N * p.lateral -
                                     rep[i]->load_N * kDown;
         const double spin_sign = rep[i]->spin_radps >= 0.0 ? 1.0 : -1.0;
@@ -66,7 +71,7 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
             wheel[i]->rolling_resistance * rep[i]->load_N * p.rolling_radius_m * spin_sign * p.spin_axis;
         // Material velocity of the wheel at the contact: v_W + ω_w × (P − W).
         const Vector3d material = b.velocity + omega.cross(p.contact_m - p.centre_m);
-        b.loads.push_back({tyre_force, p.contact_m, tyre_moment, material});
+        b.add({tyre_force, p.contact_m, tyre_moment, material});
         bodies[2 + i] = b;
     }
 
@@ -86,7 +91,7 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
     double power = 0.0;
     double power_scale = 0.0;
     for (const auto& b : bodies) {
-        for (const auto& l : b.loads) {
+        for (const auto& l : b) {
             net_force += l.force;
             net_moment += (l.point - centre).cross(l.force) + l.moment;
             const double p = l.force.dot(l.point_velocity) + l.moment.dot(b.angular_velocity);
@@ -116,7 +121,7 @@ CheckResult independent_checks(const vehicle::Vehicle& v, const vehicle::Configu
     Vector3d rear_side = Vector3d::Zero();
     for (int k : {0, 2}) {
         const BodyView& b = bodies[k];
-        for (const auto& l : b.loads) rear_side += (l.point - q).cross(l.force) + l.moment;
+        for (const auto& l : b) rear_side += (l.point - q).cross(l.force) + l.moment;
         Vector3d r = b.centre - s.turn_centre_m;
         r.z() = 0.0;
         const Vector3d inertial_force = -b.mass * s.yaw_rate_radps * s.yaw_rate_radps * r;

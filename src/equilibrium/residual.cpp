@@ -1,6 +1,8 @@
 #include "equilibrium/residual.hpp"
 
 #include <limits>
+#include <memory>
+#include <new>
 
 #include <unsupported/Eigen/AutoDiff>
 
@@ -17,10 +19,9 @@ bool is_rigid(const tyre::Tyre& t, TyreLaws laws) {
 }
 
 template <class T>
-StateVector<T> residual_of(const vehicle::Vehicle& v, const vehicle::Configuration& c,
-                           const StateVector<T>& x, TyreLaws laws) {
+StateVector<T> residual_from(const vehicle::Vehicle& v, const vehicle::Configuration& c, const Dynamics<T>& d,
+                             TyreLaws laws) {
     StateVector<T> r;
-    const Dynamics<T> d = evaluate_dynamics(v, c, x, laws == TyreLaws::rigid);
     if (!d.has_turn_centre) {
         r.setConstant(T(std::numeric_limits<double>::quiet_NaN()));
         return r;
@@ -55,6 +56,13 @@ StateVector<T> residual_of(const vehicle::Vehicle& v, const vehicle::Configurati
     return r;
 }
 
+template <class T>
+StateVector<T> residual_of(const vehicle::Vehicle& v, const vehicle::Configuration& c,
+                           const StateVector<T>& x, TyreLaws laws) {
+    const Dynamics<T> d = evaluate_dynamics(v, c, x, laws == TyreLaws::rigid);
+    return residual_from<T>(v, c, d, laws);
+}
+
 }  // namespace
 
 ResidualScales residual_scales(const vehicle::Vehicle& v) {
@@ -65,6 +73,14 @@ ResidualScales residual_scales(const vehicle::Vehicle& v) {
 State residual(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
                TyreLaws laws) {
     return residual_of<double>(v, c, x, laws);
+}
+
+State residual(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
+               TyreLaws laws, Dynamics<double>& dynamics) {
+    // Built in place (guaranteed copy elision), not assigned from a temporary.
+    std::destroy_at(&dynamics);
+    ::new (static_cast<void*>(&dynamics)) Dynamics<double>(evaluate_dynamics(v, c, x, laws == TyreLaws::rigid));
+    return residual_from<double>(v, c, dynamics, laws);
 }
 
 void linearise(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,

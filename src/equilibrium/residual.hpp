@@ -26,6 +26,14 @@ ResidualScales residual_scales(const vehicle::Vehicle& v);
 State residual(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
                TyreLaws laws = TyreLaws::vehicle);
 
+template <class T>
+struct Dynamics;
+
+// The same residual, leaving in `dynamics` the evaluate_dynamics(v, c, x,
+// laws == TyreLaws::rigid) it was assembled from.
+State residual(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
+               TyreLaws laws, Dynamics<double>& dynamics);
+
 // Residual and Jacobian ∂r/∂x at x in one differentiated evaluation.
 void linearise(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
                TyreLaws laws, State& r, Jacobian& J);

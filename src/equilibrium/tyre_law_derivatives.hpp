@@ -30,6 +30,18 @@ struct TyreLawDerivatives {
 TyreLawDerivatives tyre_law_derivatives(const tyre::Tyre& t, double slip_rad, double camber_rad, double load_N,
                                         double kappa);
 
+// The two slopes of the saturation test of MODEL.md §6, ∂F_y/∂λ and ∂F_x/∂κ,
+// bit for bit the dFy[kLawSlip] and dFx[kLawKappa] of tyre_law_derivatives
+// at the same arguments. For the Magic Formula only F_x (along κ) and F_y
+// (along λ) are differentiated, each in its one direction (dual components
+// never mix, so one component is computed by the same operations as in the
+// three-direction duals; M_z, which neither slope needs, is skipped); other
+// laws go through tyre_law_derivatives itself.
+struct TyreLawSlopes {
+    double dFy_dslip, dFx_dkappa;
+};
+TyreLawSlopes tyre_law_slopes(const tyre::Tyre& t, double slip_rad, double camber_rad, double load_N, double kappa);
+
 // The tyre law at (λ, γ, N, κ) for the scalar type of the residual. For a
 // dual number T the derivatives follow by the chain rule from
 // tyre_law_derivatives: the law is differentiated in its three directions,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <optional>
 
@@ -31,11 +32,31 @@ bool all_rigid(const vehicle::Vehicle& v) {
 // Newton on the residual of MODEL.md §6, computing the Jacobian (about seven
 // residuals' worth) only where a step needs it (solver/quasi_newton.hpp);
 // `inverse` in and out as quasi_newton_solve's `inverse_jacobian`.
+//
+// `last` (optional, out): the dynamics of the last residual evaluated
+// without the Jacobian, and `last->x` the state it was evaluated at, so the
+// caller can reuse them at the returned x when that is the same x bit for bit.
+struct LastEvaluation {
+    bool valid = false;
+    State x;
+    equilibrium::Dynamics<double> dynamics;
+    // The stored dynamics are those of `at`, bit for bit.
+    bool matches(const State& at) const {
+        return valid && std::memcmp(x.data(), at.data(), sizeof(double) * equilibrium::kSize) == 0;
+    }
+};
+
 NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
-                         TyreLaws laws, const QuasiNewtonOptions& options, Jacobian& inverse) {
+                         TyreLaws laws, const QuasiNewtonOptions& options, Jacobian& inverse,
+                         LastEvaluation* last = nullptr) {
     auto evaluate = [&](const State& xt, State& r, Jacobian* J) {
         if (J != nullptr) {
             equilibrium::linearise(v, c, xt, laws, r, *J);
+        } else if (last != nullptr) {
+            last->valid = false;  // not until the evaluation is done
+            r = equilibrium::residual(v, c, xt, laws, last->dynamics);
+            std::memcpy(last->x.data(), xt.data(), sizeof(double) * equilibrium::kSize);
+            last->valid = true;
         } else {
             r = equilibrium::residual(v, c, xt, laws);
         }
@@ -54,7 +75,7 @@ struct MethodSummary {
 // Solves the equilibrium from x with the chosen method; `inverse` as in
 // run_newton (the fixed-point scheme does not use it and leaves NaN).
 MethodSummary run_method(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
-                         const PointOptions& options, Jacobian& inverse) {
+                         const PointOptions& options, Jacobian& inverse, LastEvaluation& last) {
     switch (options.method) {
         case SolveMethod::fixed_point: {
             const FixedPointSummary s = fixed_point_solve(v, c, x, options.fixed_point);
@@ -63,7 +84,7 @@ MethodSummary run_method(const vehicle::Vehicle& v, const vehicle::Configuration
         }
         case SolveMethod::newton: break;
     }
-    const NewtonSummary s = run_newton(v, c, x, TyreLaws::vehicle, options.newton, inverse);
+    const NewtonSummary s = run_newton(v, c, x, TyreLaws::vehicle, options.newton, inverse, &last);
     return {s.status == NewtonStatus::converged, s.iterations, s.residual_evaluations, s.residual_norm};
 }
 
@@ -169,9 +190,10 @@ NoTurnReason classify(const vehicle::Vehicle& v, const vehicle::Configuration& c
     for (int i = 0; i < 2; ++i) {
         if (tyres[i]->kind == tyre::TyreModelKind::rigid) continue;
         const WheelUnknowns& u = kWheelUnknowns[i];
-        const TyreLawDerivatives law =
-            tyre_law_derivatives(*tyres[i], x[u.slip], camber[i], x[u.load], x[u.kappa]);
-        if (law.dFy[kLawSlip] <= 0.0 || law.dFx[kLawKappa] <= 0.0) return saturated[i];
+        // tyre_law_slopes: the two components of tyre_law_derivatives this
+        // test reads, bit for bit, without differentiating M_z.
+        const TyreLawSlopes law = tyre_law_slopes(*tyres[i], x[u.slip], camber[i], x[u.load], x[u.kappa]);
+        if (law.dFy_dslip <= 0.0 || law.dFx_dkappa <= 0.0) return saturated[i];
     }
     return NoTurnReason::none;
 }
@@ -246,7 +268,15 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     PointResult out;
     out.roll_rad = roll_rad;
     out.steer_rad = steer_rad;
-    const Jacobian inverse_in = inverse_jacobian != nullptr ? *inverse_jacobian : Jacobian::Constant(kNaN);
+    // The inverse Jacobian in and out of Newton: the caller's with a warm
+    // start, when finite, else NaN.
+    const bool warm = warm_start != nullptr && warm_start->allFinite();
+    Jacobian inverse;
+    if (warm && inverse_jacobian != nullptr && inverse_jacobian->allFinite()) {
+        inverse = *inverse_jacobian;
+    } else {
+        inverse.setConstant(kNaN);
+    }
     // Nothing is passed on from a point that is not solved.
     if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);
     auto no_turn = [&](NoTurnReason why) {
@@ -263,10 +293,8 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     // (zero steer: no rigid turn centre) the solution at a small steer.
     std::optional<State> rigid;
     State x;
-    Jacobian inverse = Jacobian::Constant(kNaN);  // in and out of Newton
-    if (warm_start != nullptr && warm_start->allFinite()) {
+    if (warm) {
         x = *warm_start;
-        if (inverse_in.allFinite()) inverse = inverse_in;
     } else {
         rigid = rigid_solve(v, *c, options.newton, out.residual_evaluations);
         if (rigid) {
@@ -282,7 +310,8 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
         }
     }
 
-    const MethodSummary s = run_method(v, *c, x, options, inverse);
+    LastEvaluation last;
+    const MethodSummary s = run_method(v, *c, x, options, inverse, last);
     out.iterations = s.iterations;
     out.residual_evaluations += s.residual_evaluations;
     out.residual_norm = s.residual_norm;
@@ -310,7 +339,15 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
         out.status = PointStatus::not_converged;
         return out;
     }
-    const Dynamics<double> d = evaluate_dynamics(v, *c, x, false);
+    // The dynamics at x: those of the solver's last residual evaluation when
+    // it was at this x bit for bit (evaluate_dynamics is deterministic, and
+    // the residual with the vehicle's laws evaluates it with rigid_laws =
+    // false), else evaluated afresh.
+    if (!last.matches(x)) {
+        last.dynamics = evaluate_dynamics(v, *c, x, false);
+        last.valid = false;
+    }
+    const Dynamics<double>& d = last.dynamics;
     const NoTurnReason why = classify(v, *c, x, d);
     if (why != NoTurnReason::none) return no_turn(why);
 

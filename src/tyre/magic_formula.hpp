@@ -181,6 +181,25 @@ MFCombinedLambdas<T> combined_slip_lambdas(const T& slip_rad, const T& SHr, cons
             T(sqrt(T(shifted * shifted + k2)) * sgn(shifted))};    // (31)
 }
 
+// Sharp 2004 eqs. (23), (24): the factor by which side slip lowers F_x.
+template <class T>
+T mf_longitudinal_loss(const MagicFormulaParams& p, const T& slip_rad, const T& kappa) {
+    using std::cos;
+    const MFCombined& c = p.combined;
+    const T Bxa = T(c.rBx1 * cos(atan_of(T(c.rBx2 * kappa))));
+    return T(cos(T(c.Cxa * atan_of(T(Bxa * slip_rad)))));
+}
+
+// Sharp 2004 eqs. (25), (26): the factor by which longitudinal slip lowers
+// F_y (and F_y,γ=0 of eq. (28)).
+template <class T>
+T mf_lateral_loss(const MagicFormulaParams& p, const T& slip_rad, const T& kappa) {
+    using std::cos;
+    const MFCombined& c = p.combined;
+    const T Byk = T(c.rBy1 * cos(atan_of(T(c.rBy2 * (slip_rad - c.rBy3)))));
+    return T(cos(T(c.Cyk * atan_of(T(Byk * kappa)))));
+}
+
 // Sharp 2004 eqs. (23)–(31): combined slip, always applied; pure slip is its
 // κ = 0 (lateral, aligning) and λ = 0 (longitudinal) case.
 template <class T>
@@ -188,17 +207,14 @@ TyreForces<T> magic_formula(const MagicFormulaParams& p, const T& slip_rad, cons
                             const T& kappa) {
     using std::cos;
     using std::sqrt;
-    const MFCombined& c = p.combined;
     const T zero_camber = T(0.0);
 
     // Longitudinal loss from side slip, eqs. (23), (24).
-    const T Bxa = T(c.rBx1 * cos(atan_of(T(c.rBx2 * kappa))));
-    const T Fx = T(cos(T(c.Cxa * atan_of(T(Bxa * slip_rad)))) * mf_pure_Fx0(p, load_N, kappa));
+    const T Fx = T(mf_longitudinal_loss(p, slip_rad, kappa) * mf_pure_Fx0(p, load_N, kappa));
 
     // Lateral loss from longitudinal slip, eqs. (25), (26); the same loss
     // gives F_y,γ=0 of eq. (28).
-    const T Byk = T(c.rBy1 * cos(atan_of(T(c.rBy2 * (slip_rad - c.rBy3)))));
-    const T lateral_loss = T(cos(T(c.Cyk * atan_of(T(Byk * kappa)))));
+    const T lateral_loss = mf_lateral_loss(p, slip_rad, kappa);
     const T Fy = T(lateral_loss * mf_pure_Fy0(p, slip_rad, camber_rad, load_N));
     const T Fy_no_camber = T(lateral_loss * mf_pure_Fy0(p, slip_rad, zero_camber, load_N));
 
