@@ -58,27 +58,45 @@ T mf_slip_stiffness_Kxk(const MagicFormulaParams& p, const T& load_N) {
     return T(p.scaling.LKX * load_N * (c.pKx1 + c.pKx2 * dfz) * exp(T(c.pKx3 * dfz)));
 }
 
-// Sharp 2004 eqs. (2)–(6): pure longitudinal slip.
+// Sharp 2004 eqs. (2)–(6) with K_xκ of eq. (5) given (M_z's k shares it).
 template <class T>
-T mf_pure_Fx0(const MagicFormulaParams& p, const T& load_N, const T& kappa) {
+T mf_pure_Fx0_from(const MagicFormulaParams& p, const T& load_N, const T& kappa, const T& Kxk) {
     using std::sin;
     const MFLongitudinal& c = p.longitudinal;
     const T dfz = mf_dfz(p, load_N);
     const T Dx = mf_longitudinal_peak_Dx(p, load_N);
     const T Ex = T((c.pEx1 + c.pEx2 * dfz + c.pEx3 * dfz * dfz) * (1.0 - c.pEx4 * sgn(kappa)));  // (4)
-    const T Bx = T(mf_slip_stiffness_Kxk(p, load_N) / (c.Cx * Dx));                              // (6)
+    const T Bx = T(Kxk / (c.Cx * Dx));                                                           // (6)
     return T(Dx * sin(mf_shape(c.Cx, Bx, Ex, kappa)));                                           // (2)
+}
+
+// Sharp 2004 eqs. (2)–(6): pure longitudinal slip.
+template <class T>
+T mf_pure_Fx0(const MagicFormulaParams& p, const T& load_N, const T& kappa) {
+    return mf_pure_Fx0_from(p, load_N, kappa, mf_slip_stiffness_Kxk(p, load_N));
 }
 
 // --------------------------------------------------------------------- lateral
 
+// Sharp 2004 eq. (8) without its camber factor: μ_y N e^{pDy2 dfz} × LMUY,
+// the same at every camber (MODEL.md §7).
+template <class T>
+T mf_lateral_peak_numerator(const MagicFormulaParams& p, const T& load_N) {
+    using std::exp;
+    const MFLateral& c = p.lateral;
+    return T(p.scaling.LMUY * load_N * c.pDy1 * exp(T(c.pDy2 * mf_dfz(p, load_N))));
+}
+
+// Sharp 2004 eq. (8) from its numerator: D_y = numerator / (1 + pDy3 γ²).
+template <class T>
+T mf_lateral_peak_from(const MagicFormulaParams& p, const T& numerator, const T& camber_rad) {
+    return T(numerator / (1.0 + p.lateral.pDy3 * camber_rad * camber_rad));
+}
+
 // Sharp 2004 eq. (8), × LMUY (MODEL.md §7).
 template <class T>
 T mf_lateral_peak_Dy(const MagicFormulaParams& p, const T& load_N, const T& camber_rad) {
-    using std::exp;
-    const MFLateral& c = p.lateral;
-    return T(p.scaling.LMUY * load_N * c.pDy1 * exp(T(c.pDy2 * mf_dfz(p, load_N))) /
-             (1.0 + c.pDy3 * camber_rad * camber_rad));
+    return mf_lateral_peak_from(p, mf_lateral_peak_numerator(p, load_N), camber_rad);
 }
 
 // Sharp 2004 eq. (10), sin[pKy2·atan(...)] as printed, × LKY (MODEL.md §7).
@@ -99,11 +117,41 @@ T mf_camber_stiffness_Kyg(const MagicFormulaParams& p, const T& load_N) {
     return T(p.scaling.LKYC * (c.pKy6 + c.pKy7 * mf_dfz(p, load_N)) * load_N);
 }
 
+// Eqs. (8), (10), (11) at one camber: what F_y at that camber and M_z's
+// eq. (21) share, computed once per evaluation.
+template <class T>
+struct MFLateralTerms {
+    T Dy, Kya, By;
+};
+
+// The terms at `camber_rad` from eq. (8)'s numerator (the same at every camber).
+template <class T>
+MFLateralTerms<T> mf_lateral_terms(const MagicFormulaParams& p, const T& load_N, const T& camber_rad,
+                                   const T& peak_numerator) {
+    MFLateralTerms<T> t;
+    t.Dy = mf_lateral_peak_from(p, peak_numerator, camber_rad);
+    t.Kya = mf_cornering_stiffness_Kya(p, load_N, camber_rad);
+    t.By = T(t.Kya / (p.lateral.Cy * t.Dy));  // (11)
+    return t;
+}
+
 // Sharp 2004 eq. (11): B_y at the given camber (also what eq. (21) needs).
 template <class T>
 T mf_lateral_By(const MagicFormulaParams& p, const T& load_N, const T& camber_rad) {
-    return T(mf_cornering_stiffness_Kya(p, load_N, camber_rad) /
-             (p.lateral.Cy * mf_lateral_peak_Dy(p, load_N, camber_rad)));
+    return mf_lateral_terms(p, load_N, camber_rad, mf_lateral_peak_numerator(p, load_N)).By;
+}
+
+// Sharp 2004 eqs. (7), (9), (13) from the terms at this camber and K_yγ of eq. (12).
+template <class T>
+T mf_pure_Fy0_from(const MagicFormulaParams& p, const T& slip_rad, const T& camber_rad,
+                   const MFLateralTerms<T>& t, const T& Kyg) {
+    using std::sin;
+    const MFLateral& c = p.lateral;
+    const T g2 = camber_rad * camber_rad;
+    const T Ey = T(c.pEy1 + c.pEy2 * g2 + c.pEy4 * camber_rad * sgn(slip_rad));  // (9)
+    const T Bg = T(Kyg / (c.Cgamma * t.Dy));                                      // (13)
+    const T Eg = T(c.Egamma);
+    return T(t.Dy * sin(T(mf_shape(c.Cy, t.By, Ey, slip_rad) + mf_shape(c.Cgamma, Bg, Eg, camber_rad))));  // (7)
 }
 
 // Sharp 2004 eqs. (7)–(13): pure side slip with the separate camber term.
@@ -111,15 +159,8 @@ T mf_lateral_By(const MagicFormulaParams& p, const T& load_N, const T& camber_ra
 // term is then C_γ·atan(0) = 0 (MODEL.md §7).
 template <class T>
 T mf_pure_Fy0(const MagicFormulaParams& p, const T& slip_rad, const T& camber_rad, const T& load_N) {
-    using std::sin;
-    const MFLateral& c = p.lateral;
-    const T g2 = camber_rad * camber_rad;
-    const T Dy = mf_lateral_peak_Dy(p, load_N, camber_rad);
-    const T Ey = T(c.pEy1 + c.pEy2 * g2 + c.pEy4 * camber_rad * sgn(slip_rad));              // (9)
-    const T By = mf_lateral_By(p, load_N, camber_rad);                                      // (11)
-    const T Bg = T(mf_camber_stiffness_Kyg(p, load_N) / (c.Cgamma * Dy));                      // (13)
-    const T Eg = T(c.Egamma);
-    return T(Dy * sin(T(mf_shape(c.Cy, By, Ey, slip_rad) + mf_shape(c.Cgamma, Bg, Eg, camber_rad))));  // (7)
+    const MFLateralTerms<T> t = mf_lateral_terms(p, load_N, camber_rad, mf_lateral_peak_numerator(p, load_N));
+    return mf_pure_Fy0_from(p, slip_rad, camber_rad, t, mf_camber_stiffness_Kyg(p, load_N));
 }
 
 // -------------------------------------------------------------------- aligning
@@ -130,9 +171,10 @@ struct MFAligningTerms {
     T Bt, Dt, Et, SHr, Br, Dr;
 };
 
+// `By` is eq. (11)'s B_y at this camber (MFLateralTerms), which eq. (21) reads.
 template <class T>
 MFAligningTerms<T> mf_aligning_terms(const MagicFormulaParams& p, const T& slip_rad, const T& camber_rad,
-                                     const T& load_N) {
+                                     const T& load_N, const T& By) {
     using std::sqrt;
     const MFAligning& c = p.aligning;
     const T dfz = mf_dfz(p, load_N);
@@ -146,7 +188,7 @@ MFAligningTerms<T> mf_aligning_terms(const MagicFormulaParams& p, const T& slip_
     a.Et = T((c.qEz1 + c.qEz2 * dfz) *
              (1.0 + c.qEz5 * camber_rad * (2.0 / std::numbers::pi) * atan_of(T(a.Bt * c.Ct * slip_rad))));  // (20)
     a.SHr = T((c.qHz3 + c.qHz4 * dfz) * camber_rad);                                              // (17)
-    a.Br = T(c.qBz9 + c.qBz10 * mf_lateral_By(p, load_N, camber_rad) * p.lateral.Cy);          // (21)
+    a.Br = T(c.qBz9 + c.qBz10 * By * p.lateral.Cy);                                             // (21)
     a.Dr = T(p.scaling.LRES * load_N * p.R0_m *
              ((c.qDz8 + c.qDz9 * dfz) * camber_rad + (c.qDz10 + c.qDz11 * dfz) * camber_rad * abs_g) *
              inv_sqrt);                                                                           // (22)
@@ -201,7 +243,11 @@ T mf_lateral_loss(const MagicFormulaParams& p, const T& slip_rad, const T& kappa
 }
 
 // Sharp 2004 eqs. (23)–(31): combined slip, always applied; pure slip is its
-// κ = 0 (lateral, aligning) and λ = 0 (longitudinal) case.
+// κ = 0 (lateral, aligning) and λ = 0 (longitudinal) case. The terms that
+// several equations read (K_xκ; D_y, K_yα, B_y at γ and at γ = 0) are
+// computed once: the values are bit for bit those of the per-equation
+// functions above, which compute them afresh (tests/tyre/
+// magic_formula_identities_test.cpp compares the two).
 template <class T>
 TyreForces<T> magic_formula(const MagicFormulaParams& p, const T& slip_rad, const T& camber_rad, const T& load_N,
                             const T& kappa) {
@@ -210,17 +256,22 @@ TyreForces<T> magic_formula(const MagicFormulaParams& p, const T& slip_rad, cons
     const T zero_camber = T(0.0);
 
     // Longitudinal loss from side slip, eqs. (23), (24).
-    const T Fx = T(mf_longitudinal_loss(p, slip_rad, kappa) * mf_pure_Fx0(p, load_N, kappa));
+    const T Kxk = mf_slip_stiffness_Kxk(p, load_N);
+    const T Fx = T(mf_longitudinal_loss(p, slip_rad, kappa) * mf_pure_Fx0_from(p, load_N, kappa, Kxk));
 
     // Lateral loss from longitudinal slip, eqs. (25), (26); the same loss
     // gives F_y,γ=0 of eq. (28).
     const T lateral_loss = mf_lateral_loss(p, slip_rad, kappa);
-    const T Fy = T(lateral_loss * mf_pure_Fy0(p, slip_rad, camber_rad, load_N));
-    const T Fy_no_camber = T(lateral_loss * mf_pure_Fy0(p, slip_rad, zero_camber, load_N));
+    const T peak_numerator = mf_lateral_peak_numerator(p, load_N);
+    const T Kyg = mf_camber_stiffness_Kyg(p, load_N);
+    const MFLateralTerms<T> cambered = mf_lateral_terms(p, load_N, camber_rad, peak_numerator);
+    const MFLateralTerms<T> upright = mf_lateral_terms(p, load_N, zero_camber, peak_numerator);
+    const T Fy = T(lateral_loss * mf_pure_Fy0_from(p, slip_rad, camber_rad, cambered, Kyg));
+    const T Fy_no_camber = T(lateral_loss * mf_pure_Fy0_from(p, slip_rad, zero_camber, upright, Kyg));
 
     // Aligning moment, eqs. (27)–(31).
-    const MFAligningTerms<T> a = mf_aligning_terms(p, slip_rad, camber_rad, load_N);
-    const T k = T(mf_slip_stiffness_Kxk(p, load_N) * kappa / mf_cornering_stiffness_Kya(p, load_N, zero_camber));
+    const MFAligningTerms<T> a = mf_aligning_terms(p, slip_rad, camber_rad, load_N, cambered.By);
+    const T k = T(Kxk * kappa / upright.Kya);
     const MFCombinedLambdas<T> lam = combined_slip_lambdas(slip_rad, a.SHr, k);
     // E_t of eq. (20) keeps β, not λ_t, also in (27) (MODEL.md §7).
     const T Mzt = T(-a.Dt * cos(mf_shape(p.aligning.Ct, a.Bt, a.Et, lam.lambda_t)) /

@@ -40,9 +40,13 @@ T abs_of(const T& x) {
     return value_of(x) < 0.0 ? T(-x) : x;
 }
 
-// atan(x), d atan(x) = dx / (1 + x²).
+// atan(x), d atan(x) = dx / (1 + x²). At x = ±0 that is x itself, value
+// (atan keeps the sign of zero) and derivatives (× 1/(1 + 0) = 1) bit for
+// bit, without the call: the Magic Formula's camber terms at γ = 0 and its
+// κ terms at κ = 0 take it.
 template <class T>
 T atan_of(const T& x) {
+    if (value_of(x) == 0.0) return x;
     if constexpr (DualNumber<T>) {
         const double v = x.value();
         T result = x;
