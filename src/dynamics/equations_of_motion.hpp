@@ -49,6 +49,10 @@ struct Model {
     double steer_torque_Nm = 0.0;   // τ, held (free control)
     double drive_torque_Nm = 0.0;   // T_d, held
     double locked_steer_rad = 0.0;  // δ of fixed control
+    // Where the pitch root's search starts (MODEL.md §3 step 4): a steady
+    // turn's own pitch, so that at its relative equilibrium the root is
+    // found at once; 0 (the nominal pitch) otherwise.
+    double pitch_guess_rad = 0.0;
 };
 
 // Relaxation length of a slipping tyre at load N, camber γ and contact speed
@@ -193,7 +197,7 @@ bool kinematics_into(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
     auto get = [&](Component c, double otherwise) { return L.has(c) ? x[L.at(c)] : S(otherwise); };
     const S roll = x[L.at(kRoll)];
     const S steer = get(kSteer, m.locked_steer_rad);
-    std::optional<Pose<S>> pose = pose_at<S>(*m.vehicle, roll, steer);
+    std::optional<Pose<S>> pose = pose_at<S>(*m.vehicle, roll, steer, m.pitch_guess_rad);
     if (!pose) return false;
     k.pose = *pose;
     k.partials = partial_velocities(k.pose);
@@ -244,8 +248,11 @@ struct TyreLoad {
     S law_longitudinal, law_lateral;  // the force law's S, F (slipping tyres)
 };
 
+// `law` (optional): the tyre law at this wheel's lagged slip, camber, load
+// and κ, when the caller has it already; else it is evaluated here.
 template <class S>
-TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z, int i) {
+TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z, int i,
+                      const tyre::TyreForces<S>* given_law = nullptr) {
     const tyre::Tyre& t = eom_detail::tyre_of(m, i);
     const vehicle::Wheel& wheel = i == 0 ? m.vehicle->rear_wheel : m.vehicle->front_wheel;
     const WheelGeometry<S>& w = eom_detail::wheel_of(k.pose, i);
@@ -256,7 +263,8 @@ TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
     S aligning = S(0.0);
     out.law_longitudinal = out.law_lateral = S(0.0);
     if (!is_rigid(t)) {
-        const tyre::TyreForces<S> law = tyre::tyre_forces<S>(t, k.force_slip[i], w.camber, load, k.kappa[i]);
+        const tyre::TyreForces<S> law =
+            given_law != nullptr ? *given_law : tyre::tyre_forces<S>(t, k.force_slip[i], w.camber, load, k.kappa[i]);
         aligning = law.Mz_Nm;
         out.law_longitudinal = law.Fx_N;
         out.law_lateral = law.Fy_N;
@@ -272,9 +280,11 @@ TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
 // δ̈ = 0 in fixed control), ḧ = 0, P̈_f·ẑ = 0, and per tyre either rolling
 // without slip at acceleration level (rigid: d/dt(v_m)·c = d/dt(v_m)·n = 0;
 // v_m·ċ vanishes because v_m = 0 at a state that satisfies the constraints)
-// or its force law (S − S_law, F − F_law).
+// or its force law (S − S_law, F − F_law). `laws` (optional): both tyres'
+// laws at z's loads (rear, front), when the caller has them already.
 template <class S>
-Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z) {
+Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z,
+                      const std::array<tyre::TyreForces<S>, 2>* laws = nullptr) {
     const vehicle::Vehicle& v = *m.vehicle;
     const Pose<S>& p = k.pose;
     const Velocities<S>& vel = k.velocity;
@@ -297,8 +307,8 @@ Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
     std::array<Moment, 4> moments;
     using eom_detail::frame_torque;
     using eom_detail::wheel_inertia;
-    const TyreLoad<S> rear_tyre = tyre_load(m, k, z, 0);
-    const TyreLoad<S> front_tyre = tyre_load(m, k, z, 1);
+    const TyreLoad<S> rear_tyre = tyre_load(m, k, z, 0, laws != nullptr ? &(*laws)[0] : nullptr);
+    const TyreLoad<S> front_tyre = tyre_load(m, k, z, 1, laws != nullptr ? &(*laws)[1] : nullptr);
 
     // Aerodynamics at the centre of pressure, still air (MODEL.md §5).
     const Vec3<S>& air = vel[kCentreOfPressure];

@@ -160,20 +160,26 @@ Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const T& roll, const T& steer, 
     return p;
 }
 
-// The pose at (φ, δ) with μ the pitch root of MODEL.md §3 step 4, or empty
-// when there is none.
+// The pose at (φ, δ) with μ the pitch root of MODEL.md §3 step 4 nearest
+// `pitch_guess_rad` (a steady turn's own pitch starts it at the root), or
+// empty when there is none.
 template <class T>
-std::optional<Pose<T>> pose_at(const vehicle::Vehicle& v, const T& roll, const T& steer) {
-    const std::optional<vehicle::Configuration> c = vehicle::configure(v, value_of(roll), value_of(steer));
-    if (!c) return std::nullopt;
+std::optional<Pose<T>> pose_at(const vehicle::Vehicle& v, const T& roll, const T& steer,
+                               double pitch_guess_rad = 0.0) {
+    const std::optional<double> root = vehicle::pitch_root(v, value_of(roll), value_of(steer), pitch_guess_rad);
+    if (!root) return std::nullopt;
+    // In double the root is used as the search left it, |h| ≤ 1e-14 m (μ
+    // within ~1e-14 rad), the pitch every steady-turn solve uses; only a
+    // differentiable T needs the implicit step below.
+    if constexpr (!DualNumber<T>) return pose_at_pitch<T>(v, roll, steer, T(*root));
     // Contact height h(μ) at the values of (φ, δ), and ∂h/∂μ by AutoDiff.
     using Dual1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
-    const Dual1 mu(c->pitch_rad, 1, 0);
+    const Dual1 mu(*root, 1, 0);
     const Pose<Dual1> at_root = pose_at_pitch<Dual1>(v, Dual1(value_of(roll)), Dual1(value_of(steer)), mu);
     const Dual1 height = at_root.front.contact.z() - at_root.rear.contact.z();
     const double dh_dmu = height.derivatives()[0];
     // One Newton step in T: polishes the value and carries dμ/d(φ, δ) = −h_(φ,δ)/h_μ.
-    const T pitch_guess = T(c->pitch_rad);
+    const T pitch_guess = T(*root);
     const Pose<T> guess = pose_at_pitch<T>(v, roll, steer, pitch_guess);
     const T h = guess.front.contact.z() - guess.rear.contact.z();
     return pose_at_pitch<T>(v, roll, steer, T(pitch_guess - h / dh_dmu));

@@ -56,6 +56,8 @@ RelativeEquilibrium equilibrium_of(const Model& m, const solver::PointResult& p)
     put(eq.state, L, kRearLag, p.rear.slip_rad);
     put(eq.state, L, kFrontLag, p.front.slip_rad);
     eq.speed_mps = p.speed_mps;
+    // The pitch root starts at the turn's own pitch (the same root).
+    eq.model.pitch_guess_rad = p.pitch_rad;
     return eq;
 }
 
@@ -130,7 +132,7 @@ RelativeEquilibrium straight_running(const vehicle::Vehicle& vehicle, double spe
 }
 
 double equilibrium_check(const Model& m, const StateVector& x, const LoadGuess* guess) {
-    const std::optional<Evaluation> e = evaluate(m, x, guess);
+    const std::optional<StateRate> e = state_rate(m, x, guess);
     if (!e) return std::numeric_limits<double>::quiet_NaN();
     const vehicle::Vehicle& v = *m.vehicle;
     const double g = v.gravity_mps2;

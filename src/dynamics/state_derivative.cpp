@@ -42,10 +42,12 @@ struct LoadSolve {
 };
 
 // The equations at z and their 15×15 Jacobian (dynamics/unknowns_jacobian.hpp).
+// The tyre laws are evaluated once, with their ∂/∂N, for both.
 void equations_and_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
                             Unknowns<double>& r, LoadMatrix& J) {
-    r = equations<double>(m, k, z);
-    J = unknowns_jacobian(m, k, z);
+    const LawsAtLoads laws = laws_at_loads(m, k, z);
+    r = equations<double>(m, k, z, &laws.value);
+    J = unknowns_jacobian(m, k, z, &laws);
 }
 
 // Kinematics in double (they do not depend on z), the Newton on the loads
@@ -138,6 +140,7 @@ Unknowns<S> as_constants(const Unknowns<double>& z) {
 
 }  // namespace
 
+
 Model make_model(const vehicle::Vehicle& v, Control control, double steer_torque_Nm, double drive_torque_Nm,
                  double locked_steer_rad, double rider_inside) {
     for (const tyre::Tyre* t : {&v.rear_wheel.tyre, &v.front_wheel.tyre}) {
@@ -173,34 +176,57 @@ Model make_model_unchecked(const vehicle::Vehicle& v, Control control, double st
     return m;
 }
 
+namespace {
+
+// ẋ with what scales its lag rows, from a solve of the loads.
+StateRate state_rate_of(const Model& m, const LoadSolve& solve) {
+    const Kinematics<double>& k = solve.kinematics;
+    const Unknowns<double>& z = solve.z;
+    StateRate out;
+    out.state_rate = rate_of(m, k, z);
+    const tyre::Tyre* tyres[2] = {&m.vehicle->rear_wheel.tyre, &m.vehicle->front_wheel.tyre};
+    for (int i = 0; i < 2; ++i) {
+        out.contact_speed_mps[i] = k.contact_speed[i];
+        const WheelGeometry<double>& w = i == 0 ? k.pose.rear : k.pose.front;
+        out.relaxation_length_m[i] =
+            is_rigid(*tyres[i]) ? 0.0
+                                : relaxation_length<double>(*tyres[i], z[i == 0 ? kLoadRear : kLoadFront], w.camber,
+                                                            k.contact_speed[i]);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::optional<StateRate> state_rate(const Model& m, const StateVector& x, const LoadGuess* guess) {
+    LoadSolve solved;
+    if (!solve_loads(m, x, guess, false, solved)) return std::nullopt;
+    return state_rate_of(m, solved);
+}
+
 std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const LoadGuess* guess) {
     LoadSolve solved;
     if (!solve_loads(m, x, guess, false, solved)) return std::nullopt;
     const LoadSolve* solve = &solved;
     const Kinematics<double>& k = solve->kinematics;
     const Unknowns<double>& z = solve->z;
-    const DynState<double> rate = rate_of(m, k, z);
+    const StateRate rate = state_rate_of(m, solved);
     Evaluation e;
-    e.state_rate = rate;
+    e.state_rate = rate.state_rate;
     e.newton_iterations = solve->iterations;
     e.pitch_rad = k.pose.pitch;
     for (int i = 0; i < kSpeedCount; ++i) {
         e.speeds[i] = k.speeds[i];
         e.speed_rates[i] = solve->z[i];
     }
-    const tyre::Tyre* tyres[2] = {&m.vehicle->rear_wheel.tyre, &m.vehicle->front_wheel.tyre};
     for (int i = 0; i < 2; ++i) {
         e.load_N[i] = solve->z[i == 0 ? kLoadRear : kLoadFront];
         e.longitudinal_N[i] = solve->z[i == 0 ? kLongitudinalRear : kLongitudinalFront];
         e.lateral_N[i] = solve->z[i == 0 ? kLateralRear : kLateralFront];
         e.slip_rad[i] = k.slip[i];
         e.kappa[i] = k.kappa[i];
-        e.contact_speed_mps[i] = k.contact_speed[i];
-        const WheelGeometry<double>& w = i == 0 ? k.pose.rear : k.pose.front;
-        e.relaxation_length_m[i] =
-            is_rigid(*tyres[i]) ? 0.0
-                                : relaxation_length<double>(*tyres[i], z[i == 0 ? kLoadRear : kLoadFront], w.camber,
-                                                            k.contact_speed[i]);
+        e.contact_speed_mps[i] = rate.contact_speed_mps[i];
+        e.relaxation_length_m[i] = rate.relaxation_length_m[i];
     }
     const Speeds<double> rates = z.head<kSpeedCount>();
     const Accelerations<double> a = accelerations(k.pose, k.speeds, k.velocity, rates);

@@ -52,6 +52,15 @@ struct LoadGuess {
 // Empty when the configuration has no pitch root or the load solve fails.
 std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const LoadGuess* guess = nullptr);
 
+// ẋ alone, with the contact speeds and relaxation lengths that scale its lag
+// rows: the same numbers as evaluate() gives, without the energy terms and
+// the rest of its detail (the relative-equilibrium check of every point).
+struct StateRate {
+    StateVector state_rate;
+    std::array<double, 2> contact_speed_mps{}, relaxation_length_m{};
+};
+std::optional<StateRate> state_rate(const Model& m, const StateVector& x, const LoadGuess* guess = nullptr);
+
 // ∂(all nine speeds)/∂x: how the dependent speeds (for rigid tyres u, v, r,
 // ω_s,f; always μ̇) follow a perturbation of the state.
 using SpeedJacobian = Eigen::Matrix<double, kSpeedCount, Eigen::Dynamic, 0, kSpeedCount, kMaxStateSize>;

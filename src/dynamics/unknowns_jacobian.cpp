@@ -5,21 +5,37 @@
 namespace steadyturn::dynamics {
 namespace {
 
-// ∂(F_x, F_y, M_z)/∂N of a slipping tyre's law at its lagged slip, camber,
-// load and κ (zero for a rigid tyre, whose M_z is zero).
-tyre::TyreForces<double> law_load_derivatives(const tyre::Tyre& t, const Kinematics<double>& k, int wheel,
-                                              double load_N) {
-    if (is_rigid(t)) return {0.0, 0.0, 0.0};
+// A slipping tyre's law at its lagged slip, camber, load and κ, with
+// ∂(F_x, F_y, M_z)/∂N (zeros for a rigid tyre, whose M_z is zero).
+void law_and_load_derivatives(const tyre::Tyre& t, const Kinematics<double>& k, int wheel, double load_N,
+                              tyre::TyreForces<double>& value, tyre::TyreForces<double>& d_load) {
+    if (is_rigid(t)) {
+        value = d_load = {0.0, 0.0, 0.0};
+        return;
+    }
     using Dual1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
     const WheelGeometry<double>& w = eom_detail::wheel_of(k.pose, wheel);
     const tyre::TyreForces<Dual1> law = tyre::tyre_forces<Dual1>(t, Dual1(k.force_slip[wheel]), Dual1(w.camber),
                                                                  Dual1(load_N, 1, 0), Dual1(k.kappa[wheel]));
-    return {law.Fx_N.derivatives()[0], law.Fy_N.derivatives()[0], law.Mz_Nm.derivatives()[0]};
+    value = {law.Fx_N.value(), law.Fy_N.value(), law.Mz_Nm.value()};
+    d_load = {law.Fx_N.derivatives()[0], law.Fy_N.derivatives()[0], law.Mz_Nm.derivatives()[0]};
 }
 
 }  // namespace
 
-UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z) {
+LawsAtLoads laws_at_loads(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z) {
+    LawsAtLoads out;
+    const std::array<int, 2> load{kLoadRear, kLoadFront};
+    for (int i = 0; i < 2; ++i) {
+        law_and_load_derivatives(eom_detail::tyre_of(m, i), k, i, z[load[i]], out.value[i], out.d_load[i]);
+    }
+    return out;
+}
+
+UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
+                                 const LawsAtLoads* laws) {
+    const LawsAtLoads own = laws != nullptr ? LawsAtLoads{} : laws_at_loads(m, k, z);
+    const LawsAtLoads& at = laws != nullptr ? *laws : own;
     const vehicle::Vehicle& v = *m.vehicle;
     const Pose<double>& p = k.pose;
     const PartialVelocities<double>& pv = k.partials;
@@ -63,7 +79,7 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
         const tyre::Tyre& t = eom_detail::tyre_of(m, i);
         const vehicle::Wheel& wheel = i == 0 ? v.rear_wheel : v.front_wheel;
         const WheelGeometry<double>& w = eom_detail::wheel_of(p, i);
-        const tyre::TyreForces<double> d_law = law_load_derivatives(t, k, i, z[load[i]]);
+        const tyre::TyreForces<double>& d_law = at.d_load[i];
         const Vec3<double> moment_per_N =
             d_law.Mz_Nm * z_down - (wheel.rolling_resistance * tyre::sgn(k.speeds[spin[i]])) * w.rolling_radius * w.axis;
         for (int row = 0; row < kSpeedCount; ++row) {

@@ -25,7 +25,18 @@ namespace steadyturn::dynamics {
 
 using UnknownsMatrix = Eigen::Matrix<double, kUnknownCount, kUnknownCount>;
 
-// ∂e/∂z at the unknowns z (only their loads matter) and the kinematics k.
-UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z);
+// Both tyres' laws (rear, front) at the kinematics' lagged slips, cambers
+// and κ and the loads of z, and their ∂/∂N, from one forward derivative of
+// each law (its value is the double evaluation's, bit for bit); zero for a
+// rigid tyre. What equations() and unknowns_jacobian() both read.
+struct LawsAtLoads {
+    std::array<tyre::TyreForces<double>, 2> value, d_load;
+};
+LawsAtLoads laws_at_loads(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z);
+
+// ∂e/∂z at the unknowns z (only their loads matter) and the kinematics k;
+// `laws` (optional): laws_at_loads at the same z.
+UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
+                                 const LawsAtLoads* laws = nullptr);
 
 }  // namespace steadyturn::dynamics

@@ -148,22 +148,19 @@ Eigen::Vector3d Configuration::front_point(const Eigen::Vector3d& nominal) const
     return steer_axis_point_m + front_rotation * (nominal - steer_axis_point_nominal_m);
 }
 
-std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
-                                       double pitch_guess_rad) {
-    // MODEL.md §3 step 4: μ is the root of P_f·ẑ = 0 nearest the guess.
-    const FixedParts fixed = fixed_parts(v, roll_rad, steer_rad);
+namespace {
+
+// MODEL.md §3 step 4: μ, the root of P_f·ẑ = 0 nearest the guess, by the
+// secant method; empty when none is found.
+std::optional<double> pitch_root_of(const Vehicle& v, const FixedParts& fixed, double pitch_guess_rad) {
     auto height = [&](double pitch) { return front_contact_height(v, fixed, pitch); };
     double previous = pitch_guess_rad;
     double f_previous = height(previous);
+    if (std::abs(f_previous) <= kPitchTolerance_m) return previous;
     double pitch = pitch_guess_rad + kPitchSecantStep_rad;
-    bool found = std::abs(f_previous) <= kPitchTolerance_m;
-    if (found) pitch = previous;
-    for (int i = 0; i < kPitchMaxIterations && !found; ++i) {
+    for (int i = 0; i < kPitchMaxIterations; ++i) {
         const double f = height(pitch);
-        if (std::abs(f) <= kPitchTolerance_m) {
-            found = true;
-            break;
-        }
+        if (std::abs(f) <= kPitchTolerance_m) return pitch;
         const double slope = (f - f_previous) / (pitch - previous);
         if (!std::isfinite(slope) || slope == 0.0) break;
         previous = pitch;
@@ -171,7 +168,21 @@ std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double
         pitch -= f / slope;
         if (!std::isfinite(pitch) || std::abs(pitch) > kPitchSearchLimit_rad) break;
     }
-    if (!found) return std::nullopt;
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<double> pitch_root(const Vehicle& v, double roll_rad, double steer_rad, double pitch_guess_rad) {
+    return pitch_root_of(v, fixed_parts(v, roll_rad, steer_rad), pitch_guess_rad);
+}
+
+std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
+                                       double pitch_guess_rad) {
+    const FixedParts fixed = fixed_parts(v, roll_rad, steer_rad);
+    const std::optional<double> root = pitch_root_of(v, fixed, pitch_guess_rad);
+    if (!root) return std::nullopt;
+    const double pitch = *root;
 
     const Pose pose = pose_at(v, fixed, pitch);
     Configuration c;

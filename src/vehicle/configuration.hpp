@@ -68,4 +68,9 @@ Eigen::Vector3d nominal_steer_axis(const Vehicle& v);
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
                                        double pitch_guess_rad = 0.0);
 
+// Only the pitch μ of that configuration (the same root from the same guess),
+// for code that builds its own pose (the dynamics, dynamics/pose.hpp).
+std::optional<double> pitch_root(const Vehicle& v, double roll_rad, double steer_rad,
+                                 double pitch_guess_rad = 0.0);
+
 }  // namespace steadyturn::vehicle
