@@ -295,24 +295,48 @@ int PrincipalArc::cover_speed(double speed_mps) {
     return evaluations;
 }
 
+namespace {
+
+// The cubic Hermite basis on a segment of the given length at θ: the weights
+// of y_a, t_a, y_b, t_b.
+std::array<double, 4> hermite_weights(double theta, double length) {
+    const double t2 = theta * theta, t3 = t2 * theta;
+    return {2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + theta) * length, -2.0 * t3 + 3.0 * t2, (t3 - t2) * length};
+}
+
+}  // namespace
+
 ArcVector PrincipalArc::between(std::size_t i, double theta) const {
     const ArcNode& a = node(i);
     if (theta == 0.0) return a.y;
     const ArcNode& b = node(i + 1);
     if (theta == 1.0) return b.y;
-    const double length = (b.y - a.y).norm();
-    const double t2 = theta * theta, t3 = t2 * theta;
-    return (2.0 * t3 - 3.0 * t2 + 1.0) * a.y + ((t3 - 2.0 * t2 + theta) * length) * a.tangent +
-           (-2.0 * t3 + 3.0 * t2) * b.y + ((t3 - t2) * length) * b.tangent;
+    const std::array<double, 4> w = hermite_weights(theta, (b.y - a.y).norm());
+    return w[0] * a.y + w[1] * a.tangent + w[2] * b.y + w[3] * b.tangent;
+}
+
+double PrincipalArc::steer_between(std::size_t i, double theta, double length) const {
+    // between(i, θ)[kSteer] bit for bit: the same products and sums, for
+    // one component.
+    const ArcNode& a = node(i);
+    if (theta == 0.0) return a.y[kSteer];
+    const ArcNode& b = node(i + 1);
+    if (theta == 1.0) return b.y[kSteer];
+    const std::array<double, 4> w = hermite_weights(theta, length);
+    return w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] + w[3] * b.tangent[kSteer];
 }
 
 std::optional<std::pair<std::size_t, double>> PrincipalArc::first_crossing(double steer_rad) const {
     const double target = sense_steer(steer_rad);
     if (empty()) return std::nullopt;
-    auto u = [&](std::size_t i, double theta) { return sense_steer(between(i, theta)[kSteer]); };
     for (std::size_t i = 0; i < size(); ++i) {
         if (sense_steer(node(i).steer_rad) == target) return std::pair{i, 0.0};
         if (i + 1 == size()) break;
+        double length = kNaN;  // ‖y_{i+1} − y_i‖ as between() has it, once a θ is needed
+        auto u = [&](std::size_t j, double theta) {
+            if (std::isnan(length)) length = (node(j + 1).y - node(j).y).norm();
+            return sense_steer(steer_between(j, theta, length));
+        };
         // Bracket [lo, hi] in θ with u(lo) > target ≥ u(hi).
         double lo = 0.0, hi = kNaN;
         if (sense_steer(node(i + 1).steer_rad) <= target && sense_steer(node(i).steer_rad) > target) {

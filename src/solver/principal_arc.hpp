@@ -137,6 +137,8 @@ public:
 
     // The arc between node i and i + 1 at θ ∈ [0, 1] (cubic Hermite in arclength).
     ArcVector between(std::size_t i, double theta) const;
+    // Its δ component alone, bit for bit; `length` is ‖y_{i+1} − y_i‖.
+    double steer_between(std::size_t i, double theta, double length) const;
     equilibrium::State unknowns(const ArcVector& y) const;
     // ‖(a − b) / scale‖: the distance of two states in the arc's coordinates.
     double distance(const equilibrium::State& a, const equilibrium::State& b) const {
