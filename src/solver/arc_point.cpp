@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "solver/point_steps.hpp"
 #include "vehicle/configuration.hpp"
 
@@ -116,7 +117,15 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
         }
         return unsolved(end_outcome(arc.high_speed_end()));
     }
-    // Illinois regula falsi on θ: f(θ) = V(θ) − V*, f(0) < 0 ≤ f(1).
+    // Illinois regula falsi on θ: f(θ) = V(θ) − V*, f(0) < 0 ≤ f(1). The
+    // trials skip the relative-equilibrium check; the accepted point gets
+    // it (the same function of the same solution).
+    PointOptions trial_options = options;
+    trial_options.relative_equilibrium_check = false;
+    auto accept = [&](PointResult p) {
+        if (options.relative_equilibrium_check) p.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, p);
+        return finish(p);
+    };
     double lo = 0.0, hi = 1.0;
     double f_lo = arc.node(segment).speed_mps - speed_mps;
     double f_hi = arc.node(segment + 1).speed_mps - speed_mps;
@@ -125,7 +134,7 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
     for (int k = 0; k < kSpeedIterations; ++k) {
         const double theta = std::clamp((lo * f_hi - hi * f_lo) / (f_hi - f_lo), lo, hi);
         const double steer = arc.between(segment, theta)[equilibrium::kSize];
-        PointResult p = solve_at(v, arc, segment, theta, steer, options, inverse);
+        PointResult p = solve_at(v, arc, segment, theta, steer, trial_options, inverse);
         evaluations += p.residual_evaluations;
         p.residual_evaluations = 0;
         if (p.status != PointStatus::solved) {
@@ -138,7 +147,7 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
             continue;
         }
         const double f = p.speed_mps - speed_mps;
-        if (std::abs(f) < kSpeedTolerance_rel * speed_mps) return finish(p);
+        if (std::abs(f) < kSpeedTolerance_rel * speed_mps) return accept(p);
         if (f < 0.0) {
             lo = theta;
             f_lo = f;

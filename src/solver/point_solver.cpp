@@ -232,7 +232,9 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     out.status = PointStatus::solved;
     out.solution = x;
     fill_solution(v, *c, x, d, out);
-    out.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, out);
+    if (options.relative_equilibrium_check) {
+        out.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, out);
+    }
     if (inverse_jacobian != nullptr) *inverse_jacobian = inverse;
     return out;
 }

@@ -27,6 +27,10 @@ struct PointOptions {
     // How the principal arc is traced (the arc always uses Newton; `method`
     // solves the requested point from the arc's interpolant).
     ArcOptions arc;
+    // Whether a solved point gets check_relative_equilibrium (MODEL.md §12);
+    // off only for the trial solves of a search whose accepted point then
+    // gets it (solver/arc_point.cpp: a speed point's regula falsi).
+    bool relative_equilibrium_check = true;
 };
 
 // Without `warm_start`: the principal arc's first crossing of `steer_rad`
