@@ -1,15 +1,26 @@
-// steadyturn_bench: a 200 × 200 handling map of the default bike (roll 5–40°,
-// steer 1–6°, the seed's chart, docs/map.md) with Newton and with the
-// fixed-point scheme, on 1 and 2 threads; and a 200 × 200 roll × speed map
-// (roll 5–55°, speed 20–250 km/h, the range of track data) with Newton.
+// steadyturn_bench, in-process figures (issue 12, issue 8; docs/map.md): the
+// solver alone, no CSV. Whole-process figures (start, load, solve, write the
+// CSV, exit) are bench/end_to_end.py's.
 //
-// Counters (the map runs its own threads, so the timings are taken here):
+//  - BM_RollSteerMap: issue 12's 200 × 200 map of the default bike,
+//    `--roll 5:54.75:0.25 --steer 0.5:6.71875:0.03125`, with Newton and
+//    with the fixed-point scheme, on 1 and 2 threads;
+//  - BM_HardGrid: `--roll 5:60:0.25 --steer -2:8:0.05` (221 × 201), where
+//    points beyond grip and beyond the arc's start have no turn; its
+//    cpu_us_per_point against BM_RollSteerMap's is issue 12's ratio (≤ 2);
+//  - BM_RollSpeedMap: a 200 × 200 roll × speed map (roll 5–55°,
+//    20–250 km/h, the range of track data);
+//  - BM_Trims: trims/s in-process over 40km/h@30m, 60km/h@40m, 30km/h@120m;
+//    BM_UnreachableTrim: the time of 75km/h@30m (no trim: tyre saturation).
+//
+// Map counters (the map runs its own threads, so the timings are taken here):
 //   solved_per_s           solved points per second of wall-clock time
 //   solved_per_s_per_core  the same per worker thread
 //   solved_per_cpu_s       solved points per second of process CPU time,
 //                          all threads together: the per-core rate, and
 //                          less disturbed than the wall clock when other
 //                          programs share the machine
+//   cpu_us_per_point       process CPU time per grid point (solved or not)
 //   evals_per_point        residual evaluations per grid point (MODEL.md §6)
 //   solved                 solved points in the map (the same for every run
 //                          of one method; compare across methods)
@@ -23,21 +34,17 @@
 #include "io/units.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/map_solver.hpp"
+#include "solver/trim.hpp"
 
 namespace {
 
 using namespace steadyturn;
 
-// The grid of the issue: 200 × 200 points over the seed's chart.
-constexpr int kGridCount = 200;
-constexpr double kRollStart_deg = 5.0, kRollEnd_deg = 40.0;
-constexpr double kSteerStart_deg = 1.0, kSteerEnd_deg = 6.0;
-
-std::vector<double> linspace_rad(double start_deg, double end_deg, int count) {
+// start, start + step, ... (count values), in degrees, as radians: the grid
+// `--roll start:end:step` of the command line.
+std::vector<double> grid_rad(double start_deg, double step_deg, int count) {
     std::vector<double> values(count);
-    for (int k = 0; k < count; ++k) {
-        values[k] = io::deg_to_rad(start_deg + (end_deg - start_deg) * k / (count - 1));
-    }
+    for (int k = 0; k < count; ++k) values[k] = io::deg_to_rad(start_deg + step_deg * k);
     return values;
 }
 
@@ -47,6 +54,8 @@ const vehicle::Vehicle& default_bike() {
     return loaded.vehicle;
 }
 
+double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
 // Solves `grid` once per benchmark iteration and sets the counters above.
 void measure_maps(benchmark::State& state, const solver::MapGrid& grid, const solver::MapOptions& options,
                   const char* label) {
@@ -54,9 +63,9 @@ void measure_maps(benchmark::State& state, const solver::MapGrid& grid, const so
     double seconds = 0.0, cpu_seconds = 0.0, solved = 0.0, evaluations = 0.0, points = 0.0;
     for (auto _ : state) {
         const auto start = std::chrono::steady_clock::now();
-        const std::clock_t cpu_start = std::clock();
+        const double cpu_start = process_cpu_seconds();
         const std::vector<solver::PointResult> map = solver::solve_map(bike, grid, options);
-        cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+        cpu_seconds += process_cpu_seconds() - cpu_start;
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         for (const solver::PointResult& p : map) {
             solved += p.status == solver::PointStatus::solved;
@@ -68,22 +77,39 @@ void measure_maps(benchmark::State& state, const solver::MapGrid& grid, const so
     state.counters["solved_per_s"] = solved / seconds;
     state.counters["solved_per_s_per_core"] = solved / seconds / options.threads;
     state.counters["solved_per_cpu_s"] = solved / cpu_seconds;
+    state.counters["cpu_us_per_point"] = 1e6 * cpu_seconds / points;
     state.counters["evals_per_point"] = evaluations / points;
     state.counters["solved"] = solved / static_cast<double>(state.iterations());
     state.SetLabel(label);
 }
 
-void BM_DefaultMap(benchmark::State& state) {
-    solver::MapGrid grid{linspace_rad(kRollStart_deg, kRollEnd_deg, kGridCount),
-                         linspace_rad(kSteerStart_deg, kSteerEnd_deg, kGridCount)};
+// Issue 12's grid: 200 × 200 over roll 5–54.75°, steer 0.5–6.71875°.
+constexpr int kGridCount = 200;
+constexpr double kRollStart_deg = 5.0, kRollStep_deg = 0.25;
+constexpr double kSteerStart_deg = 0.5, kSteerStep_deg = 0.03125;
+
+void BM_RollSteerMap(benchmark::State& state) {
+    solver::MapGrid grid{grid_rad(kRollStart_deg, kRollStep_deg, kGridCount),
+                         grid_rad(kSteerStart_deg, kSteerStep_deg, kGridCount)};
     solver::MapOptions options;
     options.point.method = static_cast<solver::SolveMethod>(state.range(0));
     options.threads = static_cast<unsigned>(state.range(1));
     measure_maps(state, grid, options, options.point.method == solver::SolveMethod::newton ? "newton" : "fixed-point");
 }
 
-// The roll × speed grid of the issue: 200 × 200 points over roll 5–55° and
-// 20–250 km/h.
+// Issue 12's hard grid: roll 5:60:0.25 (221 values) × steer −2:8:0.05 (201).
+constexpr int kHardRollCount = 221, kHardSteerCount = 201;
+constexpr double kHardSteerStart_deg = -2.0, kHardSteerStep_deg = 0.05;
+
+void BM_HardGrid(benchmark::State& state) {
+    solver::MapGrid grid{grid_rad(kRollStart_deg, kRollStep_deg, kHardRollCount),
+                         grid_rad(kHardSteerStart_deg, kHardSteerStep_deg, kHardSteerCount)};
+    solver::MapOptions options;
+    options.threads = 1;
+    measure_maps(state, grid, options, "hard grid, newton");
+}
+
+// The roll × speed grid: 200 × 200 points over roll 5–55° and 20–250 km/h.
 constexpr double kSpeedRollEnd_deg = 55.0;
 constexpr double kSpeedStart_kmh = 20.0, kSpeedEnd_kmh = 250.0;
 constexpr double kKmhPerMps = 3.6;
@@ -91,7 +117,7 @@ constexpr double kKmhPerMps = 3.6;
 void BM_RollSpeedMap(benchmark::State& state) {
     solver::MapGrid grid;
     grid.axis = solver::MapAxis::speed;
-    grid.roll_rad = linspace_rad(kRollStart_deg, kSpeedRollEnd_deg, kGridCount);
+    grid.roll_rad = grid_rad(kRollStart_deg, (kSpeedRollEnd_deg - kRollStart_deg) / (kGridCount - 1), kGridCount);
     for (int k = 0; k < kGridCount; ++k) {
         grid.speed_mps.push_back((kSpeedStart_kmh + (kSpeedEnd_kmh - kSpeedStart_kmh) * k / (kGridCount - 1)) /
                                  kKmhPerMps);
@@ -101,10 +127,56 @@ void BM_RollSpeedMap(benchmark::State& state) {
     measure_maps(state, grid, options, "roll x speed, newton");
 }
 
+solver::TrimTarget speed_radius(double speed_kmh, double radius_m) {
+    solver::TrimTarget t;
+    t.speed_mps = speed_kmh / kKmhPerMps;
+    t.radius_m = radius_m;
+    return t;
+}
+
+// Trims per CPU second over issue 12's three reachable targets; `trimmed`
+// counts those trimmed per round (3 when all are).
+void BM_Trims(benchmark::State& state) {
+    const vehicle::Vehicle& bike = default_bike();
+    const solver::TrimTarget targets[] = {speed_radius(40.0, 30.0), speed_radius(60.0, 40.0),
+                                          speed_radius(30.0, 120.0)};
+    double cpu = 0.0, trims = 0.0, trimmed = 0.0, solves = 0.0;
+    for (auto _ : state) {
+        const double start = process_cpu_seconds();
+        for (const solver::TrimTarget& t : targets) {
+            const solver::TrimResult r = solver::trim(bike, t);
+            trimmed += r.status == solver::TrimStatus::trimmed;
+            solves += r.point_solves;
+            benchmark::DoNotOptimize(r.point.speed_mps);
+        }
+        cpu += process_cpu_seconds() - start;
+        trims += std::size(targets);
+    }
+    state.counters["trims_per_cpu_s"] = trims / cpu;
+    state.counters["trimmed_per_round"] = trimmed / static_cast<double>(state.iterations());
+    state.counters["point_solves_per_trim"] = solves / trims;
+}
+
+// The unreachable target 75km/h@30m (1.5 g): its answer's CPU time (target
+// ≤ 5 ms) and whether it is no_trim.
+void BM_UnreachableTrim(benchmark::State& state) {
+    const vehicle::Vehicle& bike = default_bike();
+    double cpu = 0.0, no_trim = 0.0;
+    for (auto _ : state) {
+        const double start = process_cpu_seconds();
+        const solver::TrimResult r = solver::trim(bike, speed_radius(75.0, 30.0));
+        cpu += process_cpu_seconds() - start;
+        no_trim += r.status == solver::TrimStatus::no_trim;
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["cpu_ms"] = 1e3 * cpu / n;
+    state.counters["no_trim"] = no_trim / n;
+}
+
 // One map takes seconds, so a few whole maps per case are enough.
 constexpr int kMapsPerCase = 3;
 
-BENCHMARK(BM_DefaultMap)
+BENCHMARK(BM_RollSteerMap)
     ->ArgNames({"method", "threads"})
     ->Args({static_cast<int>(solver::SolveMethod::newton), 1})
     ->Args({static_cast<int>(solver::SolveMethod::newton), 2})
@@ -114,7 +186,7 @@ BENCHMARK(BM_DefaultMap)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-}  // namespace
+BENCHMARK(BM_HardGrid)->Iterations(kMapsPerCase)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_RollSpeedMap)
     ->ArgNames({"threads"})
@@ -123,5 +195,10 @@ BENCHMARK(BM_RollSpeedMap)
     ->Iterations(kMapsPerCase)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_Trims)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UnreachableTrim)->Unit(benchmark::kMillisecond);
+
+}  // namespace
 
 BENCHMARK_MAIN();
