@@ -230,29 +230,24 @@ def plot(main, other, column, output, title):
             axes.clabel(lines, fmt=f"%g {unit}", fontsize=8)
             handles.append(Line2D([], [], color="black", linestyle=style, label=f"{name} ({unit})"))
 
+    def hatch_negative(column, hatch, colour, present, absent):
+        """Hatch where `column` < 0 and outline its zero line (countersteer, understeer)."""
+        values = np.ma.masked_invalid(np.array(main.values[column]))
+        if values.count() > 0 and float(values.min()) < 0.0:
+            floor = float(values.min()) - 1.0
+            axes.contourf(roll, steer, values, levels=[floor, 0.0], colors="none", hatches=[hatch])
+            axes.contour(roll, steer, values, levels=[0.0], colors=colour, linewidths=2.0, linestyles="dashed")
+            handles.append(Patch(facecolor="none", edgecolor=colour, hatch=hatch, linestyle="dashed", label=present))
+        else:
+            handles.append(Patch(facecolor="none", edgecolor="none", label=absent))
+
     if speed_map:
         # Countersteer: the steer against the turn (negative in a right turn).
-        steer_field = np.ma.masked_invalid(np.array(main.values[STEER_COLUMN]))
-        if steer_field.count() > 0 and float(steer_field.min()) < 0.0:
-            floor = float(steer_field.min()) - 1.0
-            axes.contourf(roll, steer, steer_field, levels=[floor, 0.0], colors="none", hatches=["\\\\"])
-            axes.contour(roll, steer, steer_field, levels=[0.0], colors=COUNTERSTEER_COLOUR, linewidths=2.0,
-                         linestyles="dashed")
-            handles.append(Patch(facecolor="none", edgecolor=COUNTERSTEER_COLOUR, hatch="\\\\", linestyle="dashed",
-                                 label="countersteer (δ < 0)"))
-        else:
-            handles.append(Patch(facecolor="none", edgecolor="none", label="no countersteer (δ ≥ 0 throughout)"))
+        hatch_negative(STEER_COLUMN, "\\\\", COUNTERSTEER_COLOUR, "countersteer (δ < 0)",
+                       "no countersteer (δ ≥ 0 throughout)")
     else:
-        slip_diff = np.ma.masked_invalid(np.array(main.values[SLIP_DIFF_COLUMN]))
-        if slip_diff.count() > 0 and float(slip_diff.min()) < 0.0:
-            floor = float(slip_diff.min()) - 1.0
-            axes.contourf(roll, steer, slip_diff, levels=[floor, 0.0], colors="none", hatches=["//"])
-            axes.contour(roll, steer, slip_diff, levels=[0.0], colors=UNDERSTEER_COLOUR, linewidths=2.0,
-                         linestyles="dashed")
-            handles.append(Patch(facecolor="none", edgecolor=UNDERSTEER_COLOUR, hatch="//", linestyle="dashed",
-                                 label="understeer (λr − λf < 0)"))
-        else:
-            handles.append(Patch(facecolor="none", edgecolor="none", label="no understeer (λr − λf ≥ 0 throughout)"))
+        hatch_negative(SLIP_DIFF_COLUMN, "//", UNDERSTEER_COLOUR, "understeer (λr − λf < 0)",
+                       "no understeer (λr − λf ≥ 0 throughout)")
     if STABILITY_COLUMN in main.values:
         largest = np.ma.masked_invalid(np.array(main.values[STABILITY_COLUMN]))
         if largest.count() > 0 and float(largest.max()) > 0.0:
