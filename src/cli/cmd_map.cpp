@@ -1,8 +1,8 @@
 // `steadyturn map`: the handling map of seed 001 Figures 12, 15–18 — every
 // steady turn of a roll × steer grid (or, with --speed, of a roll × speed
 // grid, seed 004 Figures 20–24), each roll's principal arc traced once, on all cores
-// (solver/map_solver.hpp) and written as one CSV (io/map_csv.hpp,
-// docs/map.md).
+// (solver/map_solver.hpp), streamed row by row into one CSV
+// (io/map_stream.hpp, io/map_csv.hpp, docs/map.md).
 
 #include <algorithm>
 #include <iostream>
@@ -15,17 +15,16 @@
 #include "cli/limits.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/vehicle_options.hpp"
+#include "dynamics/state_derivative.hpp"
 #include "io/angle_limits.hpp"
 #include "io/grid_spec.hpp"
 #include "io/input_error.hpp"
-#include "io/map_csv.hpp"
+#include "io/map_stream.hpp"
 #include "io/number_text.hpp"
 #include "io/output_file.hpp"
-#include "io/tir_range_report.hpp"
 #include "io/stability_format.hpp"
 #include "io/units.hpp"
 #include "solver/map_solver.hpp"
-#include "solver/stability.hpp"
 
 namespace steadyturn::cli {
 namespace {
@@ -117,39 +116,23 @@ void run_map_command(const MapCommandOptions& options) {
         grid.axis = solver::MapAxis::speed;
         grid.speed_mps = io::parse_quantity_grid(options.speed, "--speed", io::Dimension::speed);
     }
-    check_limit(options.speed.empty() ? "--roll x --steer" : "--roll x --speed",
-                {grid.roll_rad.size(), grid.columns()}, kMaxMapPoints, "points");
+    check_map_limits(grid.roll_rad.size(), grid.columns(), options.speed.empty() ? "--steer" : "--speed");
     map_options.threads = worker_threads(map_options, grid.roll_rad.size());
     const dynamics::Control control = io::parse_control(options.control);
     io::check_output_path(options.output);
     const io::LoadedVehicle loaded = load_vehicle(options.vehicle);
     // A tyre without relaxation coefficients has no dynamics: refuse before solving.
     if (options.stability) (void)dynamics::make_model(loaded.vehicle, control, 0.0, 0.0);
-    const io::MapProvenance provenance{content_command(options), io::vehicle_input_files(loaded)};
+    io::MapStreamOptions stream{{content_command(options), io::vehicle_input_files(loaded)}, options.digits, {}};
+    if (options.stability) stream.stability = control;
 
-    std::vector<solver::PointResult> points;
-    {
-        ProgressBar progress("map");
-        map_options.on_row_done = [&progress](std::size_t done, std::size_t total) { progress.update(done, total); };
-        points = solver::solve_map(loaded.vehicle, grid, map_options);
-    }
-    for (const solver::PointResult& p : points) io::check_tir_ranges(loaded, p);
-    // A .tir tyre: how many points needed it outside its ranges, after the
-    // rows (docs/tir.md).
-    const std::string ranges = io::tir_range_line(io::count_tir_range_use(loaded.vehicle, points));
-    io::TrailingColumns trailing;
-    if (options.stability) {
-        const std::vector<dynamics::Spectrum> spectra =
-            solver::map_spectra(loaded.vehicle, points, control, map_options.threads);
-        trailing.names = io::stability_summary_columns();
-        trailing.cells.reserve(spectra.size());
-        for (const dynamics::Spectrum& s : spectra) trailing.cells.push_back(io::stability_summary_cells(s));
-    }
-    // Written only now, whole (temporary file + rename): an interrupted run
-    // leaves no half map.
+    ProgressBar progress("map");
+    map_options.on_row_done = [&progress](std::size_t done, std::size_t total) { progress.update(done, total); };
+    // Streamed: each row is written as soon as the rows before it are, into
+    // a temporary file renamed over the target only when the map is whole
+    // (io/output_file.hpp), so an error or Ctrl-C leaves no half map.
     io::write_output(options.output, [&](std::ostream& out) {
-        io::write_map_csv(out, provenance, points, trailing, grid.speed_mps, options.digits);
-        if (!ranges.empty()) out << ranges << '\n';
+        io::write_map_stream(out, loaded, grid, map_options, stream);
     });
 }
 

@@ -16,6 +16,7 @@
 #include "io/grid_spec.hpp"
 #include "io/input_error.hpp"
 #include "io/map_csv.hpp"
+#include "io/map_stream.hpp"
 #include "io/number_text.hpp"
 #include "io/output_file.hpp"
 #include "io/point_columns.hpp"
@@ -181,7 +182,7 @@ void write_maps(const SweepOptions& options, const io::VehicleVariants& variants
         throw io::InputError("-o '" + options.output + "': not a directory (and no {} for the variant's label)");
     }
     const solver::MapGrid grid{grid_rad(options.roll, "--roll"), grid_rad(options.steer, "--steer")};
-    check_limit("--roll x --steer", {grid.roll_rad.size(), grid.steer_rad.size()}, kMaxMapPoints, "points");
+    check_map_limits(grid.roll_rad.size(), grid.steer_rad.size(), "--steer");
     for (const Variant& variant : factorial) io::check_output_path(map_path(options.output, variant));
     for (const Variant& variant : factorial) {
         const io::LoadedVehicle loaded = variants.with(variant);
@@ -194,9 +195,10 @@ void write_maps(const SweepOptions& options, const io::VehicleVariants& variants
             {{"bike", loaded.file, io::file_fnv1a64_hex(loaded.file)},
              {"rear_tyre", loaded.rear_tyre_file, io::file_fnv1a64_hex(loaded.rear_tyre_file)},
              {"front_tyre", loaded.front_tyre_file, io::file_fnv1a64_hex(loaded.front_tyre_file)}}};
-        const std::vector<solver::PointResult> points = solver::solve_map(loaded.vehicle, grid);
-        io::write_output(map_path(options.output, variant),
-                         [&](std::ostream& out) { io::write_map_csv(out, provenance, points, {}, {}, options.digits); });
+        const io::MapStreamOptions stream{provenance, options.digits, {}};
+        io::write_output(map_path(options.output, variant), [&](std::ostream& out) {
+            io::write_map_stream(out, loaded, grid, solver::MapOptions{}, stream);
+        });
     }
 }
 

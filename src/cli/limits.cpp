@@ -22,4 +22,9 @@ void check_limit(const std::string& what, const std::vector<std::size_t>& counts
                          std::to_string(limit));
 }
 
+void check_map_limits(std::size_t rolls, std::size_t columns, const std::string& column_option) {
+    check_limit("--roll x " + column_option, {rolls, columns}, kMaxMapPoints, "points");
+    check_limit(column_option, {columns}, kMaxMapRowPoints, "values (the points of one roll, held together)");
+}
+
 }  // namespace steadyturn::cli

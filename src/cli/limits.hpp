@@ -10,9 +10,13 @@
 
 namespace steadyturn::cli {
 
-// `map` and each map of `sweep --map`: every point's result is held until
-// the file is written whole (about 0.6 kB each), so ~0.6 GB at most.
-inline constexpr std::size_t kMaxMapPoints = 1'000'000;
+// `map` and each map of `sweep --map` are streamed row by row (docs/map.md
+// "Streaming"): memory does not grow with the points, so the bound is the
+// time (10⁸ points: hours of CPU) and the file (~70 GB at 15 digits).
+inline constexpr std::size_t kMaxMapPoints = 100'000'000;
+// A roll's row is solved and held whole (about 1.2 kB a point, its results
+// and its text), a few rows per thread at once: 10⁵ points, ~120 MB a row.
+inline constexpr std::size_t kMaxMapRowPoints = 100'000;
 
 // `sweep`: variants × trim targets (about 1 ms of CPU each: minutes, not
 // days). Also bounds the variants of `sweep --map`, whose maps cost more.
@@ -34,5 +38,9 @@ double product(const std::vector<std::size_t>& counts);
 // limit of 100000" when the product of `counts` exceeds `limit`.
 void check_limit(const std::string& what, const std::vector<std::size_t>& counts, std::size_t limit,
                  const std::string& noun);
+
+// Both limits of a map: rolls × columns ≤ kMaxMapPoints, columns ≤
+// kMaxMapRowPoints. `column_option`: "--steer" or "--speed".
+void check_map_limits(std::size_t rolls, std::size_t columns, const std::string& column_option);
 
 }  // namespace steadyturn::cli

@@ -32,49 +32,77 @@ namespace {
 // block instead of dozens per row.
 constexpr std::size_t kBlockBytes = 1 << 16;
 
-// `line` (ending in a newline) with `cells` appended before the newline.
-void append_trailing(std::string& line, const std::vector<std::string>& cells) {
-    if (cells.empty()) return;
-    if (!line.empty() && line.back() == '\n') line.pop_back();
-    for (const std::string& c : cells) {
-        line += ',';
-        line += c;
+// One point's line: the leading target speed of a roll × speed map, the
+// point's columns, `names.size()` trailing cells (`cells`, or all empty).
+class MapLineWriter {
+public:
+    explicit MapLineWriter(const MapCsvLayout& layout) : layout_(layout) {
+        if (!layout.target_speeds_mps.empty()) leading_.push_back({"target_speed_kmh", "", false});
     }
-    line += '\n';
-}
+
+    // `k`: the point's place in its roll.
+    void append(std::string& out, const solver::PointResult& p, std::size_t k, const std::vector<std::string>* cells) {
+        if (!leading_.empty()) {
+            // Roll × speed maps lead with the grid's speed, in the digits of
+            // every number of the map (docs/model-choices.md).
+            std::string& text = leading_.front().text;
+            text.clear();
+            const std::span<const double> speeds = layout_.target_speeds_mps;
+            append_significant(text, kKmhPerMps * speeds[k % speeds.size()], layout_.digits);
+        }
+        append_point_csv_row(out, p, leading_, layout_.digits);
+        if (layout_.trailing_names.empty()) return;
+        out.pop_back();  // the point's newline, after which the trailing cells go
+        for (std::size_t c = 0; c < layout_.trailing_names.size(); ++c) {
+            out += ',';
+            if (cells != nullptr && !cells->empty()) out += (*cells)[c];
+        }
+        out += '\n';
+    }
+
+    std::span<const LeadingCell> leading() const { return leading_; }
+
+private:
+    const MapCsvLayout& layout_;
+    std::vector<LeadingCell> leading_;
+};
 
 }  // namespace
 
-void write_map_csv(std::ostream& out, const MapProvenance& provenance, std::span<const solver::PointResult> points,
-                   const TrailingColumns& trailing, std::span<const double> target_speeds_mps, int digits) {
+void write_map_csv_head(std::ostream& out, const MapProvenance& provenance, const MapCsvLayout& layout) {
     out << "# steadyturn " << STEADYTURN_VERSION << " map\n";
     out << "# command: " << provenance.command << '\n';
     for (const InputFile& f : provenance.inputs) {
         out << "# " << f.role << ": " << f.path << " fnv1a64 " << f.fnv1a64_hex << '\n';
     }
-    // Roll × speed maps lead with the grid's speed, in the digits of every
-    // number of the map (docs/model-choices.md).
-    std::vector<LeadingCell> leading;
-    if (!target_speeds_mps.empty()) leading.push_back({"target_speed_kmh", "", false});
     std::ostringstream header;
-    write_point_csv_header(header, leading);
-    std::string block = header.str();
-    append_trailing(block, std::vector<std::string>(trailing.names.begin(), trailing.names.end()));
-    const std::vector<std::string> none(trailing.names.size());
+    write_point_csv_header(header, MapLineWriter(layout).leading());
+    std::string line = header.str();
+    line.pop_back();
+    for (const std::string_view name : layout.trailing_names) {
+        line += ',';
+        line += name;
+    }
+    out << line << '\n';
+}
+
+void append_map_csv_rows(std::string& out, const MapCsvLayout& layout, std::span<const solver::PointResult> points,
+                         std::span<const std::vector<std::string>> trailing_cells) {
+    MapLineWriter line(layout);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        line.append(out, points[k], k, trailing_cells.empty() ? nullptr : &trailing_cells[k]);
+    }
+}
+
+void write_map_csv(std::ostream& out, const MapProvenance& provenance, std::span<const solver::PointResult> points,
+                   const TrailingColumns& trailing, std::span<const double> target_speeds_mps, int digits) {
+    const MapCsvLayout layout{trailing.names, target_speeds_mps, digits};
+    write_map_csv_head(out, provenance, layout);
+    MapLineWriter line(layout);
+    std::string block;
     block.reserve(2 * kBlockBytes);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!leading.empty()) {
-            leading.front().text =
-                format_significant(kKmhPerMps * target_speeds_mps[i % target_speeds_mps.size()], digits);
-        }
-        const std::size_t row_start = block.size();
-        append_point_csv_row(block, points[i], leading, digits);
-        if (!trailing.cells.empty()) {
-            std::string row = block.substr(row_start);
-            block.resize(row_start);
-            append_trailing(row, trailing.cells[i].empty() ? none : trailing.cells[i]);
-            block += row;
-        }
+        line.append(block, points[i], i, trailing.cells.empty() ? nullptr : &trailing.cells[i]);
         if (block.size() < kBlockBytes) continue;
         out.write(block.data(), static_cast<std::streamsize>(block.size()));
         block.clear();

@@ -43,18 +43,38 @@ struct MapProvenance {
 // The bike and tyre files a loaded vehicle was read from, hashed now.
 std::vector<InputFile> vehicle_input_files(const LoadedVehicle& loaded);
 
-// Columns appended after the point's own (e.g. `map --stability`'s modes):
-// their names, and per point its cells (empty: none for that point).
+// What a map CSV's lines hold beyond the point's own columns, and how its
+// numbers are written.
+struct MapCsvLayout {
+    // Columns appended after the point's own (e.g. `map --stability`'s modes).
+    std::span<const std::string_view> trailing_names;
+    // Roll × speed maps: the grid speeds of one roll, written as the leading
+    // column `target_speed_kmh`; empty for a roll × steer map.
+    std::span<const double> target_speeds_mps;
+    // Significant digits of the point's numbers (--precision); trailing
+    // cells are written as given.
+    int digits = kDefaultSignificantDigits;
+};
+
+// The comment lines and the header line.
+void write_map_csv_head(std::ostream& out, const MapProvenance& provenance, const MapCsvLayout& layout);
+
+// One line per point appended to `out`. `points` start at the first point
+// of a roll (the target speed of point k is target_speeds_mps[k % size]);
+// `trailing_cells[k]` are point k's trailing cells (empty: all empty), and
+// an empty span gives every point empty trailing cells.
+void append_map_csv_rows(std::string& out, const MapCsvLayout& layout, std::span<const solver::PointResult> points,
+                         std::span<const std::vector<std::string>> trailing_cells = {});
+
+// Columns appended after the point's own, for write_map_csv: their names,
+// and per point its cells (empty: none for that point).
 struct TrailingColumns {
     std::span<const std::string_view> names;
     std::vector<std::vector<std::string>> cells;  // one per point, or empty for none at all
 };
 
-// `target_speeds_mps` (roll × speed maps): the grid speed of each row of a
-// roll, in the order of the points of one roll; written as the leading
-// column `target_speed_kmh`. Empty for a roll × steer map. `digits`:
-// significant digits of the point's numbers (--precision); the trailing
-// cells are written as given.
+// A whole map held in memory: the head, then every point's line, as
+// MapCsvLayout says (`target_speeds_mps`, `digits`).
 void write_map_csv(std::ostream& out, const MapProvenance& provenance, std::span<const solver::PointResult> points,
                    const TrailingColumns& trailing = {}, std::span<const double> target_speeds_mps = {},
                    int digits = kDefaultSignificantDigits);

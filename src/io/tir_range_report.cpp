@@ -62,6 +62,17 @@ TirRangeUse count_tir_range_use(const vehicle::Vehicle& v, std::span<const solve
     return use;
 }
 
+TirRangeUse& operator+=(TirRangeUse& total, const TirRangeUse& part) {
+    total.has_tir = total.has_tir || part.has_tir;
+    total.solved += part.solved;
+    total.outside += part.outside;
+    for (std::size_t i = 0; i < total.rear.size(); ++i) {
+        total.rear[i] += part.rear[i];
+        total.front[i] += part.front[i];
+    }
+    return total;
+}
+
 std::string tir_range_line(const TirRangeUse& use) {
     if (!use.has_tir) return "";
     std::string detail = wheel_counts("rear", use.rear);

@@ -27,6 +27,9 @@ struct TirRangeUse {
 
 TirRangeUse count_tir_range_use(const vehicle::Vehicle& v, std::span<const solver::PointResult> points);
 
+// The counts of two parts of a map together (a streamed map counts row by row).
+TirRangeUse& operator+=(TirRangeUse& total, const TirRangeUse& part);
+
 // "# tir_ranges: 812 of 7171 solved points use a .tir tyre outside its
 // validity ranges (rear: camber 800; front: camber 812, slip angle 3)"; empty
 // when neither tyre is a .tir.

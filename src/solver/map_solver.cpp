@@ -1,13 +1,11 @@
 #include "solver/map_solver.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
 #include <thread>
 #include <vector>
 
 #include "solver/arc_point.hpp"
+#include "solver/ordered_rows.hpp"
 
 namespace steadyturn::solver {
 namespace {
@@ -76,40 +74,28 @@ unsigned map_threads(const MapOptions& options) {
     return std::max(1u, std::thread::hardware_concurrency());
 }
 
+void stream_map(const vehicle::Vehicle& v, const MapGrid& grid, const MapOptions& options,
+                const MapRowFormatter& format, const MapRowWriter& write) {
+    const std::size_t rows = grid.columns() == 0 ? 0 : grid.roll_rad.size();
+    const auto produce = [&](std::size_t i, std::string& text) {
+        std::vector<PointResult> points(grid.columns());
+        solve_row(v, grid, i, options, points.data());
+        format(i, points, text);
+    };
+    const auto consume = [&](std::size_t i, std::string_view text) {
+        write(i, text);
+        if (options.on_row_done) options.on_row_done(i + 1, rows);
+    };
+    for_rows_in_order(rows, map_threads(options), produce, consume);
+}
+
 std::vector<PointResult> solve_map(const vehicle::Vehicle& v, const MapGrid& grid, const MapOptions& options) {
     std::vector<PointResult> results(grid.size());
-    const std::size_t rows = grid.roll_rad.size();
-    if (results.empty()) return results;
-
-    std::atomic<std::size_t> next_row{0};
-    std::mutex report_mutex;  // serialises on_row_done and the first error
-    std::size_t rows_done = 0;
-    std::exception_ptr error;
-    auto work = [&] {
-        for (std::size_t i = next_row++; i < rows; i = next_row++) {
-            try {
-                solve_row(v, grid, i, options, &results[grid.index(i, 0)]);
-            } catch (...) {
-                const std::lock_guard lock(report_mutex);
-                if (!error) error = std::current_exception();
-                next_row = rows;  // stop handing out rows
-                return;
-            }
-            const std::lock_guard lock(report_mutex);
-            ++rows_done;
-            if (options.on_row_done) options.on_row_done(rows_done, rows);
-        }
+    // Each row is copied to its place by its own worker; nothing to write.
+    const auto keep = [&](std::size_t i, const std::vector<PointResult>& points, std::string&) {
+        std::copy(points.begin(), points.end(), results.begin() + static_cast<std::ptrdiff_t>(grid.index(i, 0)));
     };
-
-    const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(map_threads(options), rows));
-    if (threads <= 1) {
-        work();
-    } else {
-        std::vector<std::jthread> workers;
-        workers.reserve(threads);
-        for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
-    }  // jthreads join here
-    if (error) std::rethrow_exception(error);
+    stream_map(v, grid, options, keep, [](std::size_t, std::string_view) {});
     return results;
 }
 

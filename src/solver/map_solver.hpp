@@ -13,9 +13,16 @@
 // `steadyturn point` gives at its (φ, δ), whatever the grid's step, because
 // both solve the same arc's crossing; and every point's work lies inside its
 // own row, so any number of threads gives the very same numbers.
+//
+// Streamed (stream_map): each row is solved and turned into its output bytes
+// in the worker that took it, and the rows' bytes are handed on in grid order
+// through a small reorder buffer (solver/ordered_rows.hpp), so memory is a
+// few rows per thread, not the whole map (docs/map.md "Streaming").
 
 #include <cstddef>
 #include <functional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "solver/point_result.hpp"
@@ -57,16 +64,33 @@ struct MapOptions {
     // grid step changes the Jacobian by O(h), so the chord steps contract by
     // about that much. Off: the nearest arc node's. The root is the same.
     bool reuse_jacobian = true;
-    // Called after each finished row with (rows done, rows in all), one call
-    // at a time, from whichever worker finished it. For progress reports.
+    // Called after each row is handed on (in grid order) with (rows done,
+    // rows in all), one call at a time, from whichever worker handed it on.
+    // For progress reports.
     std::function<void(std::size_t, std::size_t)> on_row_done;
 };
 
 // Worker threads that `options.threads` asks for on this machine.
 unsigned map_threads(const MapOptions& options);
 
-// The points of `grid`, in the order of MapGrid::index. Thread-safe for a
-// shared `vehicle`; throws only what the point solver throws.
+// Row `row`'s points (roll_rad[row], in the order of the second axis) into
+// `text`, the bytes that row contributes to the output (e.g. its CSV lines).
+// Called in the worker that solved the row, concurrently for different rows.
+using MapRowFormatter =
+    std::function<void(std::size_t row, const std::vector<PointResult>& points, std::string& text)>;
+// The rows' texts in grid order, one call at a time.
+using MapRowWriter = std::function<void(std::size_t row, std::string_view text)>;
+
+// Solves `grid` row by row on map_threads(options) threads (at most one per
+// row), formats each row in its worker and writes the rows in order. Holds
+// at most (kReorderRowsPerThread + 1) × threads rows at once. The first
+// exception of the solver, `format` or `write` stops the map and is rethrown.
+void stream_map(const vehicle::Vehicle& vehicle, const MapGrid& grid, const MapOptions& options,
+                const MapRowFormatter& format, const MapRowWriter& write);
+
+// The points of `grid`, in the order of MapGrid::index (stream_map into one
+// vector: the whole map in memory). Thread-safe for a shared `vehicle`;
+// throws only what the point solver throws.
 std::vector<PointResult> solve_map(const vehicle::Vehicle& vehicle, const MapGrid& grid,
                                    const MapOptions& options = {});
 

@@ -235,9 +235,9 @@ TEST(BadInputLimits, ProductsAreCheckedBeforeAnyWork) {
         steadyturn({"sweep", "--set", "front.LKYC=0.5:1.5:1e-5", "--set", "rear.LKYC=0.9,1.1", "--trim", "40km/h@30m"}),
         {"--set x --trim", "100001 x 2 x 1 = 200002 trims", "limit of 100000"});
     const test::TempDir dir;
-    expect_one_error_line(steadyturn({"sweep", "--map", "--roll", "5:50:0.01", "--steer", "1:6:0.001", "-o",
+    expect_one_error_line(steadyturn({"sweep", "--map", "--roll", "5:50:0.001", "--steer", "1:6:0.001", "-o",
                                       dir.path().string()}),
-                          {"--roll x --steer", "4501 x 5001", "limit of 1000000"});
+                          {"--roll x --steer", "45001 x 5001", "limit of 100000000"});
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), {}), 0);
     expect_one_error_line(steadyturn({"tyre", kFrontTyre, "--load", "1:2000:1", "--camber", "0:50:1", "--slip",
                                       "-10:10:0.1"}),

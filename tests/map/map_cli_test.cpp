@@ -152,7 +152,7 @@ TEST(MapCli, BadGridIsOneErrorLineAndLeavesTheOutputAlone) {
         {{"--steer", "nan:6:1"}, "--steer 'nan:6:1': start"},
         {{"--roll", "5:40"}, "--roll '5:40': expected a range start:end:step"},
         {{"--steer", "0:10:1e-6"}, "--steer '0:10:1e-6': "},
-        {{"--roll", "0:80:0.05", "--steer", "0:80:0.1"}, "--roll x --steer: 1601 x 801 = 1282401 points, more than the limit of 1000000"},
+        {{"--roll", "-89:89:0.01", "--steer", "-89:89:0.01"}, "--roll x --steer: 17801 x 17801 = 316875601 points, more than the limit of 100000000"},
         {{"--roll", "0:100:0.1"}, "--roll '0:100:0.1': end: expected a number in (-90, 90), got 100"},
         {{"--method", "secant"}, "--method: expected newton or fixed-point, got 'secant'"},
     };
