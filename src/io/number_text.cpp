@@ -5,6 +5,8 @@
 #include <charconv>
 #include <limits>
 
+#include "io/significant_digits.hpp"
+
 namespace steadyturn::io {
 
 namespace {
@@ -66,11 +68,10 @@ std::string format_digits(double value, int digits) {
 }
 
 void append_significant(std::string& out, double value, int digits) {
-    // 32 characters hold "-d.dddddddddddddddde-308" at 17 digits.
+    // 32 characters hold "-d.dddddddddddddddde-308" at 17 digits. The
+    // bytes of std::to_chars(general, digits), faster (io/significant_digits.hpp).
     std::array<char, 32> buffer;
-    const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                         std::chars_format::general, digits);
-    if (ec == std::errc()) out.append(buffer.data(), ptr);
+    out.append(buffer.data(), to_chars_significant(buffer.data(), value, digits));
 }
 
 }  // namespace steadyturn::io
