@@ -14,6 +14,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <cmath>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "io/number_text.hpp"
@@ -27,6 +30,10 @@ constexpr std::uint64_t kDefaultSeed = 20261215;
 constexpr int kShownMismatches = 10;
 constexpr std::size_t kTimedSamples = 4'000'000;
 constexpr int kBufferChars = 64;
+constexpr int kFractionBits = 53;
+constexpr int kDroppedBits = 64 - kFractionBits;
+constexpr double kMapLowExponent = -6.0;
+constexpr double kMapHighExponent = 4.0;
 
 double cpu_seconds() {
     timespec t{};
@@ -81,19 +88,26 @@ int main(int argc, char** argv) {
                 count, static_cast<unsigned long long>(seed), digits, steadyturn::test::kFormatterEdgeCases.size(),
                 mismatches, cpu_seconds() - start);
 
-    // Timing on map-like magnitudes (1e-20 … 1e20, every other kind of
-    // sample mixed in as in the check).
+    // Timing: on the mix of the check (a fifth random bit patterns and a
+    // fifth 16-digit ties, which take std::to_chars's path), and on the
+    // magnitudes of a map's cells (log-uniform over 1e-6 … 1e4, either sign).
     steadyturn::test::DoubleSamples timed(seed + 1);
-    std::vector<double> values(kTimedSamples);
-    for (double& v : values) v = timed.next();
-    const double fast = time_per_number(values, [](char* out, double v) {
-        return steadyturn::io::to_chars_significant(out, v, digits);
-    });
-    const double reference = time_per_number(values, [](char* out, double v) {
+    std::vector<double> mix(kTimedSamples), map_like(kTimedSamples);
+    for (double& v : mix) v = timed.next();
+    std::mt19937_64 random(seed + 2);
+    for (double& v : map_like) {
+        const double unit = std::ldexp(static_cast<double>(random() >> kDroppedBits), -kFractionBits);
+        v = (random() & 1 ? -1.0 : 1.0) * std::pow(10.0, kMapLowExponent + (kMapHighExponent - kMapLowExponent) * unit);
+    }
+    const auto fast = [](char* out, double v) { return steadyturn::io::to_chars_significant(out, v, digits); };
+    const auto reference = [](char* out, double v) {
         return std::to_chars(out, out + kBufferChars, v, std::chars_format::general, digits).ptr;
-    });
-    std::printf("CPU per number at %d digits (%zu samples): to_chars_significant %.1f ns, std::to_chars %.1f ns "
-                "(%.2fx)\n",
-                digits, kTimedSamples, fast, reference, reference / fast);
+    };
+    for (const auto& [name, values] : {std::pair{"the check's mix", &mix}, std::pair{"map-like magnitudes", &map_like}}) {
+        const double f = time_per_number(*values, fast), r = time_per_number(*values, reference);
+        std::printf("CPU per number at %d digits, %s (%zu samples): to_chars_significant %.1f ns, std::to_chars %.1f ns "
+                    "(%.2fx)\n",
+                    digits, name, kTimedSamples, f, r, r / f);
+    }
     return mismatches == 0 ? 0 : 1;
 }
