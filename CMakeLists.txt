@@ -26,6 +26,12 @@ if(STEADYTURN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Eigen reaches nearly every source file, the tests' included (through
+# vehicle/rigid_body.hpp), and takes 1-2 s of CPU to parse in each
+# (docs/build-time.md): each target parses it once, as a precompiled header.
+# A precompiled header changes no generated code.
+set(STEADYTURN_EIGEN_HEADERS <Eigen/Dense> <unsupported/Eigen/AutoDiff>)
+
 add_subdirectory(src)
 
 enable_testing()

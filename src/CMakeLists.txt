@@ -9,6 +9,8 @@ file(GLOB STEADYTURN_MODEL_SOURCES CONFIGURE_DEPENDS
 add_library(steadyturn_model STATIC ${STEADYTURN_MODEL_SOURCES})
 target_include_directories(steadyturn_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(steadyturn_model PUBLIC Eigen3::Eigen)
+# Eigen parsed once (STEADYTURN_EIGEN_HEADERS, top-level CMakeLists.txt).
+target_precompile_headers(steadyturn_model PRIVATE ${STEADYTURN_EIGEN_HEADERS})
 # solver/fit.cpp: derivative-free least squares (no I/O).
 target_link_libraries(steadyturn_model PRIVATE NLopt::nlopt)
 
@@ -17,13 +19,17 @@ file(GLOB STEADYTURN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io
 add_library(steadyturn_io STATIC ${STEADYTURN_IO_SOURCES})
 target_link_libraries(steadyturn_io PUBLIC steadyturn_model yaml-cpp)
 target_compile_definitions(steadyturn_io PUBLIC STEADYTURN_VERSION="${PROJECT_VERSION}")
+target_precompile_headers(steadyturn_io PRIVATE ${STEADYTURN_EIGEN_HEADERS} <yaml-cpp/yaml.h>)
 
 # Command line: a thin layer of subcommands over the two libraries.
 file(GLOB STEADYTURN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(steadyturn ${STEADYTURN_CLI_SOURCES})
 target_link_libraries(steadyturn PRIVATE steadyturn_io CLI11::CLI11 Threads::Threads)
-# CLI11 2.1 is header-only (no precompiled mode) and parsing its header was
-# about half of the CPU time of building this binary (docs/build-time.md):
-# parse it once for all cli/*.cpp.
-target_precompile_headers(steadyturn PRIVATE <CLI/CLI.hpp>)
+# CLI11 2.1 is header-only (no precompiled mode): each cli/*.cpp compiled
+# its inline code again, ~13 s of CPU a file and a third of this binary's
+# build even with its header precompiled (docs/build-time.md). Two unity
+# files of seven compile it twice instead of fourteen times. So names in
+# the anonymous namespaces of cli/*.cpp must differ from file to file (a
+# clash is a "redefinition" error).
+set_target_properties(steadyturn PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 set_target_properties(steadyturn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

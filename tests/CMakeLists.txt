@@ -9,5 +9,7 @@ target_compile_definitions(steadyturn_tests PRIVATE
   STEADYTURN_BINARY="$<TARGET_FILE:steadyturn>"
   STEADYTURN_PYTHON="/usr/bin/python3")
 add_dependencies(steadyturn_tests steadyturn)
+# GoogleTest's and Eigen's headers, parsed once for the ~60 test files.
+target_precompile_headers(steadyturn_tests PRIVATE <gtest/gtest.h> ${STEADYTURN_EIGEN_HEADERS})
 include(GoogleTest)
 gtest_discover_tests(steadyturn_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -54,7 +54,7 @@ solver::SolveMethod parse_method(const std::string& text) {
     throw io::InputError("--method: expected newton or fixed-point, got '" + text + "'");
 }
 
-std::vector<double> grid_rad(const std::string& text, const char* option) {
+std::vector<double> map_axis_rad(const std::string& text, const char* option) {
     std::vector<double> values = io::parse_range(text, option, io::kAngleRule_deg);
     for (double& value : values) value = io::deg_to_rad(value);
     return values;
@@ -109,9 +109,9 @@ void run_map_command(const MapCommandOptions& options) {
     }
     map_options.threads = static_cast<unsigned>(options.threads);
     solver::MapGrid grid;
-    grid.roll_rad = grid_rad(options.roll, "--roll");
+    grid.roll_rad = map_axis_rad(options.roll, "--roll");
     if (options.speed.empty()) {
-        grid.steer_rad = grid_rad(options.steer, "--steer");
+        grid.steer_rad = map_axis_rad(options.steer, "--steer");
     } else {
         grid.axis = solver::MapAxis::speed;
         grid.speed_mps = io::parse_quantity_grid(options.speed, "--speed", io::Dimension::speed);
