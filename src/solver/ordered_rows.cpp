@@ -42,9 +42,10 @@ public:
                 stop_locked(ready.error);
                 break;
             }
+            const std::size_t consumed = next_;  // changed only by this consumer
             lock.unlock();
             try {
-                consume_(next_, ready.text);
+                consume_(consumed, ready.text);
             } catch (...) {
                 lock.lock();
                 stop_locked(std::current_exception());
