@@ -35,8 +35,8 @@ GRID_SPEED_200 = ["--roll", "5:54.75:0.25", "--speed", "20:248.85:1.15km/h"]
 GRID_800 = ["--roll", "5:54.9375:0.0625", "--steer", "0.5:6.7421875:0.0078125"]
 GRID_HARD = ["--roll", "5:60:0.25", "--steer", "-2:8:0.05"]
 TRIM_TARGETS = ["40km/h@30m", "60km/h@40m", "30km/h@120m"]
-# 101 variants of the front camber stiffness x 3 targets = 303 trims.
-TRIM_SWEEP = ["--set", "front.LKYC=0.9:1.1:0.002"]
+# 21 variants of the front camber stiffness x 3 targets = 63 trims.
+TRIM_SWEEP = ["--set", "front.LKYC=0.9:1.1:0.01"]
 UNREACHABLE = ["--speed", "75km/h", "--radius", "30m"]
 
 # Issue 12 "Targets".
@@ -141,8 +141,7 @@ def main():
         single = min((run(binary, ["trim", "--speed", "40km/h", "--radius", "30m"]) for _ in range(3)),
                      key=lambda r: r.cpu_s)
         sweep_args = ["sweep", *TRIM_SWEEP] + [a for t in TRIM_TARGETS for a in ("--trim", t)]
-        sweep = min((run(binary, sweep_args + ["-o", os.path.join(tmp, "trims.csv")]) for _ in range(3)),
-                    key=lambda r: r.cpu_s)
+        sweep = run(binary, sweep_args + ["-o", os.path.join(tmp, "trims.csv")])
         with open(os.path.join(tmp, "trims.csv")) as f:
             trims = sum(1 for line in f if line.strip() and not line.startswith("#")) - 1
         solved_trims = 0
