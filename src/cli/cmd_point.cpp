@@ -1,5 +1,7 @@
 // `steadyturn point`: one steady turn at a given roll and steer angle
-// (MODEL.md §6), as a table for people, JSON or CSV.
+// (MODEL.md §6), as a table for people, JSON or CSV; with --all, also every
+// other root found there and why it is not the answer
+// (solver/root_listing.hpp).
 
 #include <memory>
 #include <optional>
@@ -15,8 +17,10 @@
 #include "io/number_text.hpp"
 #include "io/output_file.hpp"
 #include "io/point_format.hpp"
+#include "io/root_format.hpp"
 #include "io/units.hpp"
 #include "solver/point_solver.hpp"
+#include "solver/root_listing.hpp"
 
 namespace steadyturn::cli {
 namespace {
@@ -28,6 +32,7 @@ struct PointOptions {
     std::string format = "table";
     std::string output;
     int digits = io::kDefaultSignificantDigits;
+    bool all = false;
 };
 
 double single_angle_rad(const std::string& text, const char* option) {
@@ -41,6 +46,13 @@ void run_point_command(const PointOptions& options) {
     const double roll = single_angle_rad(options.roll, "--roll");
     const double steer = single_angle_rad(options.steer, "--steer");
     const io::LoadedVehicle loaded = load_vehicle(options.vehicle);
+    if (options.all) {
+        const solver::RootListing listing = solver::list_roots(loaded.vehicle, roll, steer);
+        io::check_tir_ranges(loaded, listing.answer);
+        io::write_output(options.output,
+                         [&](std::ostream& out) { io::write_root_listing(out, listing, format, options.digits); });
+        return;
+    }
     const solver::PointResult p = solver::solve_point(loaded.vehicle, roll, steer);
     io::check_tir_ranges(loaded, p);
     io::write_output(options.output, [&](std::ostream& out) { io::write_point(out, p, format, {}, options.digits); });
@@ -56,6 +68,8 @@ void register_point_command(CLI::App& app) {
     cmd->add_option("--steer", options->steer, "steer angle in degrees, positive turning right")->required();
     cmd->add_option("--format", options->format, "table | json | csv")->capture_default_str();
     cmd->add_option("-o,--output", options->output, "write to this file (default: standard output)");
+    cmd->add_flag("--all", options->all,
+                  "also list every other root found at this roll and steer, each with why it is not the answer");
     add_precision_option(*cmd, options->digits, "15");
     cmd->callback([options] { run_point_command(*options); });
 }

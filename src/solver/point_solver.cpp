@@ -152,6 +152,22 @@ PointResult unsolved_point(const vehicle::Vehicle& v, double roll_rad, double st
     return out;
 }
 
+PointResult root_point(const vehicle::Vehicle& v, const vehicle::Configuration& c, double roll_rad,
+                       double steer_rad, const equilibrium::State& x) {
+    PointResult out;
+    out.roll_rad = roll_rad;
+    out.steer_rad = steer_rad;
+    fill_geometry(c, out);
+    const equilibrium::Dynamics<double> d = equilibrium::evaluate_dynamics(v, c, x, false);
+    out.reason = classify(v, c, x, d);
+    out.status = out.reason == NoTurnReason::none ? PointStatus::solved : PointStatus::no_steady_turn;
+    out.solution = x;
+    out.residual_norm = equilibrium::residual(v, c, x).norm();
+    fill_solution(v, c, x, d, out);
+    if (out.status == PointStatus::solved) out.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, out);
+    return out;
+}
+
 bool on_principal_arc(const vehicle::Vehicle& v, double roll_rad, double steer_rad) {
     return roll_rad != 0.0 && std::isfinite(roll_rad) && std::isfinite(steer_rad) && !all_rigid(v);
 }

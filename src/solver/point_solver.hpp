@@ -51,6 +51,15 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
 // least one tyre slips.
 bool on_principal_arc(const vehicle::Vehicle& v, double roll_rad, double steer_rad);
 
+// A converged root x at (φ, δ) described as a point, whatever its MODEL.md §6
+// classification (`point --all`, solver/root_listing.hpp): status solved if
+// it is admissible, else no_steady_turn with its reason, and in either case
+// every number MODEL.md §8 defines for it (speeds and spins need Ω² > 0),
+// since for an inadmissible root they are the evidence. The
+// relative-equilibrium check only for an admissible one.
+PointResult root_point(const vehicle::Vehicle& v, const vehicle::Configuration& c, double roll_rad,
+                       double steer_rad, const equilibrium::State& x);
+
 // A point without a turn: its inputs, status and reason and, where the
 // configuration exists, its geometry (MODEL.md §6: μ, Δ and cambers).
 PointResult unsolved_point(const vehicle::Vehicle& v, double roll_rad, double steer_rad, PointStatus status,

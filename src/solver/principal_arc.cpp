@@ -159,13 +159,26 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
 bool PrincipalArc::step(int direction, int& evaluations) {
     const bool along = direction > 0;
     ArcEnd& end = along ? high_end_ : low_end_;
-    if (end.reached) return false;
+    bool& stopped = along ? stopped_high_ : stopped_low_;
+    if (stopped || (options_.stop_at_ends && end.reached)) return false;
     double& h = along ? step_down_ : step_up_;
     const ArcNode& from = along ? down_.back() : (up_.empty() ? down_.front() : up_.back());
     auto give_up = [&] {
+        stopped = true;
+        if (end.reached) return false;  // past the end (stop_at_ends false): the end stands
         end.reached = true;
         end.status = PointStatus::not_converged;
         return false;
+    };
+    // An end of the arc: recorded where first met; the trace stops there
+    // unless told to go on (stop_at_ends false).
+    auto reach_end = [&](NoTurnReason why, bool at_fold) {
+        if (!end.reached) {
+            end.reached = true;
+            end.reason = why;
+            end.fold = at_fold;
+        }
+        return !options_.stop_at_ends;
     };
     if (static_cast<int>(size()) >= options_.max_nodes) return give_up();
 
@@ -230,26 +243,15 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             continue;
         }
         const bool fold = sense_steer(n.tangent[kSteer]) >= 0.0;
-        if (!along && n.speed_mps >= from.speed_mps) {
+        if (!along && n.speed_mps >= from.speed_mps && !end.reached) {
             // Traced back past the walking-pace end, where the speed along
             // the family has its minimum (at very large steer it rises
             // again): the arc starts at `from`.
-            end.reached = true;
-            end.reason = NoTurnReason::beyond_arc_start;
-            return false;
+            if (!reach_end(NoTurnReason::beyond_arc_start, false)) return false;
         }
         (along ? down_ : up_).push_back(n);
-        if (n.reason != NoTurnReason::none) {
-            end.reached = true;
-            end.reason = n.reason;
-            return false;
-        }
-        if (fold) {
-            end.reached = true;
-            end.fold = true;
-            end.reason = fold_reason(n);
-            return false;
-        }
+        if (n.reason != NoTurnReason::none) return reach_end(n.reason, false);
+        if (fold && !end.reached) return reach_end(fold_reason(n), true);
         return true;
     }
 }
@@ -280,6 +282,16 @@ int PrincipalArc::cover_steer(double steer_rad) {
     while (sense_steer(node(0).steer_rad) < target && step(-1, evaluations)) {
     }
     while (sense_steer(node(size() - 1).steer_rad) > target && step(+1, evaluations)) {
+    }
+    return evaluations;
+}
+
+int PrincipalArc::cover_all() {
+    int evaluations = 0;
+    if (empty()) return evaluations;
+    while (step(-1, evaluations)) {
+    }
+    while (step(+1, evaluations)) {
     }
     return evaluations;
 }

@@ -86,6 +86,12 @@ struct ArcOptions {
     // the interpolant is within ~1e-6 of the arc, other roots of the same
     // (φ, δ) at least 0.1 away (the drift roots: 0.3 rad of rear slip).
     double predictor_trust = 1e-3;
+    // false: the trace goes on through the arc's ends (inadmissible nodes,
+    // turning points in δ, the walking-pace end), which are still recorded
+    // where first met; only the node limit, the step floor and the steer
+    // limit stop it. For listing the other roots of a (φ, δ)
+    // (solver/root_listing.hpp), never for the reported turn.
+    bool stop_at_ends = true;
 };
 
 struct ArcNode {
@@ -126,6 +132,12 @@ public:
     // Traces the whole low-speed side, then the high-speed side until a node
     // is faster than `speed_mps` or the arc ends.
     int cover_speed(double speed_mps);
+    // Traces both ways until the trace stops (with stop_at_ends false: past
+    // the ends, up to the limits of ArcOptions).
+    int cover_all();
+    // Arc-order index of the seed: nodes before it were traced towards the
+    // low-speed end.
+    std::size_t seed_index() const { return up_.size(); }
 
     // The nodes in arc order: index 0 at the low-speed end.
     std::size_t size() const { return up_.size() + down_.size(); }
@@ -173,6 +185,8 @@ private:
     std::vector<ArcNode> down_;  // the seed, then along the arc order
     double step_up_, step_down_;
     ArcEnd low_end_, high_end_;
+    // stop_at_ends false: the trace itself stopped on that side.
+    bool stopped_low_ = false, stopped_high_ = false;
     int seed_evaluations_ = 0;
 };
 
