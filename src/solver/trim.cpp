@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
+#include <vector>
 #include <stdexcept>
 
 #include "solver/arc_point.hpp"
@@ -174,70 +176,101 @@ TrimResult finish(const TrimTarget& target, TrimStatus status, const PointResult
     return out;
 }
 
-// Speed + radius: the smallest |φ| whose speed point (first crossing of V*
-// on its principal arc) has radius R*. R(φ) at fixed V falls as φ grows
-// (tan φ ≈ V²/(g R)); the scan climbs from half the point-mass roll, where
-// R ≈ 2 R*, by options.roll_scan_step_rad to the first roll at or below R*,
-// and regula falsi (Illinois) on the relative radius error closes the
-// bracket. A roll met on the way that has no turn at V* ends the trim: its
-// reason (the arc's end there, or the bound that empties it) is why the
-// target is out of reach.
-TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& options) {
-    const double speed = *target.speed_mps, radius = *target.radius_m;
-    const double sense = target.left ? -1.0 : 1.0;
-    int solves = 0, iterations = 0;
-    auto error_at = [&](double roll, PointResult& p) {
-        p = speed_point(v, sense * roll, speed, options);
-        ++solves;
-        return p.status == PointStatus::solved ? p.radius_m / radius - 1.0 : kNaN;
-    };
-    double lo = options.roll_scan_start * roll_guess_rad(v, speed, radius);
-    PointResult p_lo;
-    double e_lo = error_at(lo, p_lo);
-    // Below the smallest root: R(φ_lo) > R*; halve towards upright if not.
-    for (int k = 0; k < options.guess_attempts && p_lo.status == PointStatus::solved && e_lo <= 0.0; ++k) {
-        lo *= 0.5;
-        e_lo = error_at(lo, p_lo);
-    }
-    // Climb to the first roll at or below R*. Rolls below the first solved
-    // one whose arc never reaches V* (speed_above_arc_maximum: at small roll
-    // the speed along the arc levels off) are passed over; any other
-    // failure ends the trim with its reason.
-    bool have_lo = p_lo.status == PointStatus::solved;
-    if (!have_lo && p_lo.reason != NoTurnReason::speed_above_arc_maximum) {
-        return finish(target, TrimStatus::no_trim, p_lo, iterations, solves);
-    }
-    if (have_lo && e_lo <= 0.0) return finish(target, TrimStatus::not_converged, p_lo, iterations, solves);
-    double hi = lo, e_hi = e_lo;
-    PointResult p_hi = p_lo;
-    while (true) {
-        hi += options.roll_scan_step_rad;
-        if (hi >= options.max_roll_rad) return finish(target, TrimStatus::no_trim, p_hi, iterations, solves);
-        e_hi = error_at(hi, p_hi);
-        if (p_hi.status != PointStatus::solved) {
-            if (!have_lo && p_hi.reason == NoTurnReason::speed_above_arc_maximum) continue;
-            return finish(target, TrimStatus::no_trim, p_hi, iterations, solves);
-        }
-        if (e_hi > 0.0) {
-            lo = hi;
-            e_lo = e_hi;
-            p_lo = p_hi;
-            have_lo = true;
-            continue;
-        }
-        // Solved at or below R* before any roll above it: no bracket.
-        if (!have_lo) return finish(target, TrimStatus::not_converged, p_hi, iterations, solves);
-        break;
-    }
+// The turns of speed V* on the principal arc of φ, in arc order (MODEL.md §6:
+// each is the arc's first crossing of its own δ, since δ is monotone along
+// the arc, so `point` gives it back). The first is the arc's first crossing
+// of V* (solve_speed_on_arc, every command's speed point); past a speed
+// maximum the arc may come back down through V*: every further bracket of
+// V* by the node speeds is closed by Illinois regula falsi on δ, each trial
+// the arc's turn at δ (solve_steer_on_arc), to |V/V* − 1| < 1e-12.
+struct RollTurns {
+    double roll_rad = kNaN;
+    PointResult first;               // the first crossing, or why there is none
+    std::vector<PointResult> turns;  // the solved ones, first crossing first
+};
+
+// The speed tolerance of the further crossings: that of the speed point
+// (solver/arc_point.cpp), which the exact solves' polish allows.
+constexpr double kSpeedTolerance_rel = 1e-12;
+constexpr int kCrossingIterations = 60;
+
+std::optional<PointResult> speed_crossing_on_steer(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t i,
+                                                   double speed_mps, const TrimOptions& options, int& solves) {
+    double lo = arc.node(i).steer_rad, hi = arc.node(i + 1).steer_rad;
+    double f_lo = arc.node(i).speed_mps - speed_mps, f_hi = arc.node(i + 1).speed_mps - speed_mps;
     int side = 0;
-    PointResult p = p_hi;
+    for (int k = 0; k < kCrossingIterations; ++k) {
+        const double steer = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        const PointResult p = solve_steer_on_arc(v, arc, steer, options.point);
+        ++solves;
+        if (p.status != PointStatus::solved) return std::nullopt;
+        const double f = p.speed_mps - speed_mps;
+        if (std::abs(f) < kSpeedTolerance_rel * speed_mps) return p;
+        if ((f > 0.0) == (f_lo > 0.0)) {
+            lo = steer;
+            f_lo = f;
+            if (side == -1) f_hi *= 0.5;
+            side = -1;
+        } else {
+            hi = steer;
+            f_hi = f;
+            if (side == +1) f_lo *= 0.5;
+            side = +1;
+        }
+    }
+    return std::nullopt;
+}
+
+RollTurns turns_at_speed(const vehicle::Vehicle& v, double roll_rad, double speed_mps, const TrimOptions& options,
+                         int& solves) {
+    RollTurns out;
+    out.roll_rad = roll_rad;
+    PrincipalArc arc(v, roll_rad, options.point.arc);
+    out.first = solve_speed_on_arc(v, arc, speed_mps, options.point);
+    out.first.residual_evaluations += arc.seed_evaluations();
+    ++solves;
+    if (out.first.status != PointStatus::solved) return out;
+    out.turns.push_back(out.first);
+    // A speed maximum, past which the arc comes back down through V*, lies
+    // at negative steer on every arc traced (−1.7° to −2.7° at 50–54.5° on
+    // the 160/70 pair, about −3° at 56° and −10° at 20° on the default bike,
+    // docs/model-choices.md): where the first crossing is not countersteered
+    // the rest of the arc is not searched (at low roll it is the costly,
+    // near-straight stretch). Otherwise the rest of the arc down to the
+    // lowest steer a trim looks at.
+    const double sense = std::copysign(1.0, roll_rad);
+    if (sense * out.first.steer_rad > 0.0) return out;
+    arc.cover_steer(sense * options.lowest_steer_rad);
+    std::size_t i = 0;
+    while (i + 1 < arc.size() && arc.node(i + 1).speed_mps < speed_mps) ++i;  // the first crossing's segment
+    for (++i; i + 1 < arc.size(); ++i) {
+        const bool above = arc.node(i).speed_mps >= speed_mps, next_above = arc.node(i + 1).speed_mps >= speed_mps;
+        if (above == next_above) continue;
+        if (const auto p = speed_crossing_on_steer(v, arc, i, speed_mps, options, solves)) out.turns.push_back(*p);
+    }
+    return out;
+}
+
+double radius_error(const PointResult& p, double radius_m) { return p.radius_m / radius_m - 1.0; }
+
+// Illinois regula falsi in φ on the radius error of the j-th turn at V*
+// between two rolls where it has opposite signs; empty when that turn
+// disappears at a trial roll.
+std::optional<PointResult> close_bracket(const vehicle::Vehicle& v, double sense, double speed, double radius,
+                                         std::size_t j, double lo, double e_lo, double hi, double e_hi,
+                                         const PointResult& at_hi, const TrimOptions& options, int& solves,
+                                         int& iterations) {
+    PointResult p = at_hi;
     double e = e_hi;
+    int side = 0;
     for (; iterations < options.newton.max_iterations && std::abs(e) >= options.newton.residual_tolerance;
          ++iterations) {
         const double roll = (lo * e_hi - hi * e_lo) / (e_hi - e_lo);
-        e = error_at(roll, p);
-        if (p.status != PointStatus::solved) return finish(target, TrimStatus::no_trim, p, iterations, solves);
-        if (e > 0.0) {
+        const RollTurns t = turns_at_speed(v, sense * roll, speed, options, solves);
+        if (t.turns.size() <= j) return std::nullopt;
+        p = t.turns[j];
+        e = radius_error(p, radius);
+        if ((e > 0.0) == (e_lo > 0.0)) {
             lo = roll;
             e_lo = e;
             if (side == +1) e_hi *= 0.5;
@@ -249,8 +282,78 @@ TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target
             side = -1;
         }
     }
-    const bool done = std::abs(e) < options.newton.residual_tolerance;
-    return finish(target, done ? TrimStatus::trimmed : TrimStatus::not_converged, p, iterations, solves);
+    if (std::abs(e) >= options.newton.residual_tolerance) return std::nullopt;
+    return p;
+}
+
+// Speed + radius: the smallest |φ| with a turn of `point` of speed V* and
+// radius R* (docs/model-choices.md). The scan climbs in φ from half the
+// point-mass roll (where R ≈ 2 R*) by options.roll_scan_step_rad; at each
+// roll it takes every turn of V* on the principal arc (turns_at_speed: the
+// first crossing, and past a speed maximum the turns where the arc comes
+// back down through V*), and between two rolls every sign change of
+// R/R* − 1 of the same turn (the j-th at both) is a bracket. In the first
+// step that holds one, each bracket is closed by regula falsi, and the
+// smallest roll wins. A roll met on the way that has no turn at V* ends it
+// with that roll's reason (the arc's end there, or the bound that empties
+// it), as rolls below the first solved one whose arc never reaches V* are
+// passed over. Roots closer than one scan step on one turn, or where a
+// pair of turns appears between two rolls, are not resolved.
+TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& options) {
+    const double speed = *target.speed_mps, radius = *target.radius_m;
+    const double sense = target.left ? -1.0 : 1.0;
+    int solves = 0, iterations = 0;
+    auto errors = [&](const RollTurns& t) {
+        std::vector<double> e;
+        for (const PointResult& p : t.turns) e.push_back(radius_error(p, radius));
+        return e;
+    };
+    double lo = options.roll_scan_start * roll_guess_rad(v, speed, radius);
+    RollTurns t_lo = turns_at_speed(v, sense * lo, speed, options, solves);
+    // Below the smallest root: R(φ_lo) > R* on the first crossing; halve
+    // towards upright if not.
+    for (int k = 0; k < options.guess_attempts && !t_lo.turns.empty() && radius_error(t_lo.first, radius) <= 0.0;
+         ++k) {
+        lo *= 0.5;
+        t_lo = turns_at_speed(v, sense * lo, speed, options, solves);
+    }
+    bool have_lo = !t_lo.turns.empty();
+    if (!have_lo && t_lo.first.reason != NoTurnReason::speed_above_arc_maximum) {
+        return finish(target, TrimStatus::no_trim, t_lo.first, iterations, solves);
+    }
+    if (have_lo && radius_error(t_lo.first, radius) <= 0.0) {
+        return finish(target, TrimStatus::not_converged, t_lo.first, iterations, solves);
+    }
+    std::vector<double> e_lo = errors(t_lo);
+    double hi = lo;
+    while (true) {
+        hi += options.roll_scan_step_rad;
+        if (hi >= options.max_roll_rad) return finish(target, TrimStatus::no_trim, t_lo.first, iterations, solves);
+        const RollTurns t_hi = turns_at_speed(v, sense * hi, speed, options, solves);
+        if (t_hi.turns.empty()) {
+            if (!have_lo && t_hi.first.reason == NoTurnReason::speed_above_arc_maximum) continue;
+            return finish(target, TrimStatus::no_trim, t_hi.first, iterations, solves);
+        }
+        const std::vector<double> e_hi = errors(t_hi);
+        if (!have_lo) {
+            // The first roll that reaches V*: at or below R* already, no bracket.
+            if (e_hi.front() <= 0.0) return finish(target, TrimStatus::not_converged, t_hi.first, iterations, solves);
+        } else {
+            std::optional<PointResult> best;
+            for (std::size_t j = 0; j < std::min(e_lo.size(), e_hi.size()); ++j) {
+                if ((e_lo[j] > 0.0) == (e_hi[j] > 0.0)) continue;
+                const std::optional<PointResult> p = close_bracket(v, sense, speed, radius, j, lo, e_lo[j], hi,
+                                                                   e_hi[j], t_hi.turns[j], options, solves, iterations);
+                if (p && (!best || std::abs(p->roll_rad) < std::abs(best->roll_rad))) best = p;
+            }
+            if (best) return finish(target, TrimStatus::trimmed, *best, iterations, solves);
+            if (e_hi.front() <= 0.0) return finish(target, TrimStatus::not_converged, t_hi.first, iterations, solves);
+        }
+        lo = hi;
+        e_lo = e_hi;
+        t_lo = t_hi;
+        have_lo = true;
+    }
 }
 
 void check_target(const TrimTarget& t) {

@@ -65,6 +65,9 @@ struct TrimOptions {
     double roll_scan_start = 0.5;
     double roll_scan_step_rad = 2.0 * std::numbers::pi / 180.0;
     double max_roll_rad = 89.0 * std::numbers::pi / 180.0;
+    // Speed + radius: turns past an arc's speed maximum (further crossings
+    // of V*) are looked for down to this steer (in the roll's sense).
+    double lowest_steer_rad = -10.0 * std::numbers::pi / 180.0;
 };
 
 struct TrimResult {

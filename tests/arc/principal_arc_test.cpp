@@ -134,16 +134,13 @@ TEST_P(CrossCommandAgreement, PointMapAndTrimGiveTheSameTurn) {
             ASSERT_EQ(back.status, PointStatus::solved) << where;
             EXPECT_NEAR(back.speed_mps / p.speed_mps - 1.0, 0.0, 1e-9) << where;
             EXPECT_NEAR(back.radius_m / p.radius_m - 1.0, 0.0, 1e-9) << where;
-            // And it is this very (φ, δ) where this turn is its arc's first
-            // crossing of its speed (before the arc's speed maximum): there
-            // it is the smallest |φ| with that V and R. Past the maximum the
-            // trim may return another roll with the same V and R (see the
-            // test's note in docs/model-choices.md).
-            solver::PrincipalArc arc(v, roll[i]);
-            const PointResult first = solver::solve_speed_on_arc(v, arc, p.speed_mps, {});
-            if (first.status != PointStatus::solved || std::abs(first.steer_rad - steer) > 1e-9) continue;
+            // And it is the smallest |φ| with that V and R (issue 8 item 1):
+            // never a larger roll than this turn's; at the same roll, this
+            // very steer. A smaller roll is a turn past its arc's speed
+            // maximum (on the 160/70 pair 52°/−1° gives 50.4°/−4.3°).
+            EXPECT_LE(std::abs(t.point.roll_rad), std::abs(roll[i]) * (1.0 + 1e-9)) << where;
+            if (std::abs(t.point.roll_rad / roll[i] - 1.0) > 1e-9) continue;
             ++first_crossings;
-            EXPECT_NEAR(t.point.roll_rad / roll[i] - 1.0, 0.0, 1e-9) << where;
             EXPECT_NEAR(t.point.steer_rad - steer, 0.0, 1e-9 * std::max(std::abs(steer), deg(1.0))) << where;
         }
     }

@@ -8,11 +8,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/tyre_loader.hpp"
 #include "io/vehicle_loader.hpp"
+#include "solver/arc_point.hpp"
 #include "solver/point_solver.hpp"
 #include "solver/trim.hpp"
 #include "support/files.hpp"
 #include "support/reference_vehicles.hpp"
+#include "support/shipped_tyres.hpp"
 
 namespace steadyturn {
 namespace {
@@ -118,6 +121,48 @@ TEST(Trim, RefusesAnIllPosedTarget) {
     upright.speed_mps = 10.0;
     upright.roll_rad = 0.0;
     EXPECT_THROW(solver::trim(default_bike(), upright), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace steadyturn
+
+namespace steadyturn {
+namespace {
+
+// Speed + radius returns the smallest |φ| with a turn of `point` of that
+// speed and radius (issue 8 item 1), also past an arc's speed maximum: with
+// the Sharp 160/70 on both wheels the turn of 52°/−3° lies past its arc's
+// speed maximum (the arc reaches 344.7 km/h at −2.17° and comes back down
+// through the turn's 317.8 km/h); before, the trim fell back to Newton on
+// (φ, δ) and returned 52.9°/−1.45°, a turn with the same speed and radius at
+// a larger roll. The reference is the point itself: no roll below 52° has
+// such a turn (at every 2° of the scan the first crossing's radius is above
+// R*, checked again here at 1° steps from 44° to 51°, and the turn past the
+// maximum is above R* up to 50.1°). 1e-9: the trim meets V and R to 1e-10.
+TEST(Trim, SmallestRollAlsoPastTheArcsSpeedMaximum) {
+    vehicle::Vehicle v = io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
+    const tyre::Tyre t = io::load_tyre_file(test::source_path(test::kTyre16070File));
+    v.rear_wheel.tyre = t;
+    v.front_wheel.tyre = t;
+    const solver::PointResult p = solver::solve_point(v, test::deg(52.0), test::deg(-3.0));
+    ASSERT_EQ(p.status, solver::PointStatus::solved);
+    TrimTarget target;
+    target.speed_mps = p.speed_mps;
+    target.radius_m = p.radius_m;
+    const solver::TrimResult trimmed = solver::trim(v, target);
+    ASSERT_EQ(trimmed.status, TrimStatus::trimmed) << trimmed.reason;
+    EXPECT_NEAR(trimmed.point.roll_rad, test::deg(52.0), 1e-9);
+    EXPECT_NEAR(trimmed.point.steer_rad, test::deg(-3.0), 1e-9);
+    const solver::PointResult back = solver::solve_point(v, trimmed.point.roll_rad, trimmed.point.steer_rad);
+    ASSERT_EQ(back.status, solver::PointStatus::solved);
+    EXPECT_NEAR(back.speed_mps / p.speed_mps - 1.0, 0.0, 1e-9);
+    EXPECT_NEAR(back.radius_m / p.radius_m - 1.0, 0.0, 1e-9);
+    for (double roll_deg = 44.0; roll_deg <= 51.0; roll_deg += 1.0) {
+        solver::PrincipalArc arc(v, test::deg(roll_deg));
+        const solver::PointResult first = solver::solve_speed_on_arc(v, arc, p.speed_mps, {});
+        ASSERT_EQ(first.status, solver::PointStatus::solved) << roll_deg;
+        EXPECT_GT(first.radius_m, p.radius_m) << roll_deg;
+    }
 }
 
 }  // namespace
