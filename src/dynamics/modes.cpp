@@ -30,7 +30,7 @@ bool has_neutral_family(const Model& m, const StateVector& x) {
 // Scales that make the state components comparable (the check's units of
 // MODEL.md §12): angles as they are, rates × √(p/g), speeds / √(g p),
 // spins × r / √(g p), lagged slips as they are.
-Eigen::VectorXd state_scales(const Model& m) {
+StateVector state_scales(const Model& m) {
     const vehicle::Vehicle& v = *m.vehicle;
     const double time = std::sqrt(v.wheelbase_m / v.gravity_mps2);
     const double speed = std::sqrt(v.gravity_mps2 * v.wheelbase_m);
@@ -38,7 +38,7 @@ Eigen::VectorXd state_scales(const Model& m) {
         1.0, 1.0, time, time, 1.0 / speed, 1.0 / speed, time,
         v.rear_wheel.tyre.geometry.outer_radius_m / speed, v.front_wheel.tyre.geometry.outer_radius_m / speed,
         1.0, 1.0};
-    Eigen::VectorXd out(m.layout.size);
+    StateVector out(m.layout.size);
     for (int c = 0; c < kComponentCount; ++c) {
         if (m.layout.has(static_cast<Component>(c))) out[m.layout.at(static_cast<Component>(c))] = scale[c];
     }
@@ -80,15 +80,16 @@ Spectrum spectrum(const Model& m, const StateVector& x) {
     if (!linearise(m, x, rate, A, &speeds)) return out;
     const int n = m.layout.size;
     out.trace = A.trace();
-    const Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(A), true);
+    // Fixed-capacity matrices throughout: no heap allocation per point.
+    const Eigen::EigenSolver<SystemMatrix> es(A, true);
     if (es.info() != Eigen::Success) return out;
-    const Eigen::VectorXd scale = state_scales(m);
+    const StateVector scale = state_scales(m);
     const StateLayout& L = m.layout;
     const double p = m.vehicle->wheelbase_m;
     for (int i = 0; i < n; ++i) {
         Mode mode;
         mode.eigenvalue = es.eigenvalues()[i];
-        const Eigen::VectorXcd vec = es.eigenvectors().col(i);
+        const ComplexStateVector vec = es.eigenvectors().col(i);
         mode.shape = scale.cast<Complex>().cwiseProduct(vec);
         mode.shape /= mode.shape.norm();
         const Complex s = mode.eigenvalue;
@@ -128,7 +129,7 @@ Spectrum spectrum(const Model& m, const StateVector& x) {
     if (has_neutral_family(m, x)) {
         // The family's tangent: the null vector of A (smallest singular value).
         const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(A), Eigen::ComputeFullV);
-        Eigen::VectorXcd tangent = scale.cwiseProduct(svd.matrixV().col(n - 1)).cast<Complex>();
+        ComplexStateVector tangent = scale.cwiseProduct(svd.matrixV().col(n - 1)).cast<Complex>();
         tangent /= tangent.norm();
         double best = -1.0;
         for (int i = 0; i < static_cast<int>(out.modes.size()); ++i) {
@@ -262,12 +263,18 @@ Spectrum spectrum(const Model& m, const StateVector& x) {
     return out;
 }
 
-void carry_names(const Spectrum& previous, Spectrum& current) {
+namespace {
+
+// The greedy one-to-one assignment of carry_names, on decreasing similarity
+// of the Im s ≥ 0 members, each with its score.
+struct Assignment {
+    int old_index, new_index;
+    double score;
+};
+
+std::vector<Assignment> assign(const Spectrum& previous, const Spectrum& current) {
     const std::vector<int> old_reps = representatives(previous);
     const std::vector<int> new_reps = representatives(current);
-    std::vector<bool> old_used(previous.modes.size(), false);
-    std::vector<bool> new_done(current.modes.size(), false);
-    // Greedy one-to-one assignment on decreasing similarity.
     struct Pair {
         double score;
         int old_index, new_index;
@@ -277,11 +284,48 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
         for (int c : new_reps) pairs.push_back({similarity(previous.modes[o], current.modes[c]), o, c});
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.score > b.score; });
+    std::vector<bool> old_used(previous.modes.size(), false);
+    std::vector<bool> new_done(current.modes.size(), false);
+    std::vector<Assignment> out;
     for (const Pair& pr : pairs) {
         if (old_used[pr.old_index] || new_done[pr.new_index]) continue;
         old_used[pr.old_index] = true;
         new_done[pr.new_index] = true;
-        name_pair(current, pr.new_index, previous.modes[pr.old_index].name);
+        out.push_back({pr.old_index, pr.new_index, pr.score});
+    }
+    return out;
+}
+
+}  // namespace
+
+bool generic(const std::string& name) { return name == "real" || name == "oscillatory"; }
+
+void carry_names(const Spectrum& previous, Spectrum& current) {
+    const std::vector<int> old_reps = representatives(previous);
+    const std::vector<int> new_reps = representatives(current);
+    std::vector<bool> new_done(current.modes.size(), false);
+    std::vector<bool> old_used(previous.modes.size(), false);
+    for (const Assignment& a : assign(previous, current)) {
+        new_done[a.new_index] = true;
+        old_used[a.old_index] = true;
+        name_pair(current, a.new_index, previous.modes[a.old_index].name);
+    }
+    // Fewer modes than before (two real roots merged into a pair): a named
+    // mode left over passes its name to the mode it matches best if that
+    // one only carries a generic name (capsize merging with a tyre-lag root
+    // stays capsize).
+    for (int o : old_reps) {
+        if (old_used[o] || generic(previous.modes[o].name)) continue;
+        int best = -1;
+        double score = -1.0;
+        for (int c : new_reps) {
+            const double sc = similarity(previous.modes[o], current.modes[c]);
+            if (sc > score) {
+                score = sc;
+                best = c;
+            }
+        }
+        if (best >= 0 && generic(current.modes[best].name)) name_pair(current, best, previous.modes[o].name);
     }
     // More modes than before (a pair split into two real roots): each extra
     // takes the name of the previous mode it matches best.
@@ -298,6 +342,18 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
         }
         if (best >= 0) name_pair(current, c, previous.modes[best].name);
     }
+    // A generic name follows the kind of the mode it lands on.
+    for (Mode& mode : current.modes) {
+        if (generic(mode.name)) mode.name = oscillatory(mode) ? "oscillatory" : "real";
+    }
+}
+
+bool clear_match(const Spectrum& previous, const Spectrum& current) {
+    for (const Assignment& a : assign(previous, current)) {
+        if (generic(previous.modes[a.old_index].name)) continue;  // unnamed modes need no following
+        if (a.score < kClearMatch) return false;
+    }
+    return true;
 }
 
 const Mode* find_mode(const Spectrum& s, std::string_view name) {

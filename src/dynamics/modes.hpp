@@ -32,6 +32,10 @@ namespace steadyturn::dynamics {
 // weave has q = 1.3–4.2 and its castor q = 10–1600 (MODEL.md §12).
 inline constexpr double kSteerDominated = 6.0;
 
+// A state-sized complex vector, held in place (no heap: a map point's
+// spectrum makes one per eigenvalue).
+using ComplexStateVector = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, kMaxStateSize, 1>;
+
 struct Mode {
     std::complex<double> eigenvalue;
     std::string name;
@@ -41,7 +45,7 @@ struct Mode {
     double steer_roll_ratio = 0.0;   // q = |δ̂/φ̂|
     // Participations |φ̂|, |δ̂|, |ψ̂| = |r̂/s|, |v̂/(s p)|, the largest 1.
     double roll = 0.0, steer = 0.0, yaw = 0.0, lateral = 0.0;
-    Eigen::VectorXcd shape;          // eigenvector in scaled state units, unit norm
+    ComplexStateVector shape;        // eigenvector in scaled state units, unit norm
 };
 
 struct Spectrum {
@@ -59,6 +63,18 @@ Spectrum spectrum(const Model& m, const StateVector& x);
 // continuity instead of the rules: each mode takes the name of the previous
 // mode whose shape it matches best, one to one as far as the counts allow.
 void carry_names(const Spectrum& previous, Spectrum& current);
+
+// Whether carry_names' matching of `current` to `previous` is clear: every
+// named mode matched with a similarity |⟨ŝ_prev, ŝ⟩| of at least
+// kClearMatch. At 45° roll on the default bike the weave's best match from
+// 5 m/s is 0.63 at 6 m/s (the next candidates 0.53 and 0.49: a guess), 0.80
+// at 5.5 and 0.94 at 5.25 m/s (the next 0.54); modes that are about to
+// merge (capsize and a tyre-lag root near 5.2 m/s) match 0.998 and 0.94, so
+// no margin between candidates is asked for (it would subdivide there for
+// nothing). A sweep whose step is not clear is subdivided
+// (solver/stability.hpp root_locus).
+inline constexpr double kClearMatch = 0.9;
+bool clear_match(const Spectrum& previous, const Spectrum& current);
 
 // The mode of a name (the member with Im s ≥ 0 of a pair), or nullptr.
 const Mode* find_mode(const Spectrum& s, std::string_view name);

@@ -63,21 +63,53 @@ StabilityPoint stability_at_trim(const vehicle::Vehicle& v, const TrimTarget& ta
     return out;
 }
 
+namespace {
+
+// A locus' step whose mode matching is not clear (dynamics::clear_match) is
+// halved, recursively, down to this many halvings (a step of 1 m/s to
+// 1/64 m/s, each intermediate a trim): the names then pass through the
+// intermediate speeds, which are not reported.
+constexpr int kMaxSubdivisions = 6;
+
+StabilityPoint locus_point(const vehicle::Vehicle& v, double roll_rad, double speed, dynamics::Control control) {
+    if (roll_rad == 0.0) return stability_straight(v, speed, control);
+    TrimTarget target;
+    target.speed_mps = speed;
+    target.roll_rad = roll_rad;
+    return stability_at_trim(v, target, control);
+}
+
+// Names from `previous` (at speed_a) to `current` (at speed_b), through
+// intermediate speeds where a direct match is not clear.
+void follow(const vehicle::Vehicle& v, double roll_rad, dynamics::Control control, const dynamics::Spectrum& previous,
+            double speed_a, dynamics::Spectrum& current, double speed_b, int depth) {
+    if (depth < kMaxSubdivisions && !dynamics::clear_match(previous, current)) {
+        const double mid = 0.5 * (speed_a + speed_b);
+        StabilityPoint between = locus_point(v, roll_rad, mid, control);
+        if (between.has_spectrum()) {
+            follow(v, roll_rad, control, previous, speed_a, between.spectrum, mid, depth + 1);
+            follow(v, roll_rad, control, between.spectrum, mid, current, speed_b, depth + 1);
+            return;
+        }
+    }
+    dynamics::carry_names(previous, current);
+}
+
+}  // namespace
+
 std::vector<StabilityPoint> root_locus(const vehicle::Vehicle& v, double roll_rad,
                                        const std::vector<double>& speeds_mps, dynamics::Control control) {
     std::vector<StabilityPoint> locus;
     locus.reserve(speeds_mps.size());  // `previous` points into it
     const StabilityPoint* previous = nullptr;
+    double previous_speed = 0.0;
     for (double speed : speeds_mps) {
-        TrimTarget target;
-        target.speed_mps = speed;
-        target.roll_rad = roll_rad;
-        locus.push_back(roll_rad == 0.0 ? stability_straight(v, speed, control)
-                                        : stability_at_trim(v, target, control));
+        locus.push_back(locus_point(v, roll_rad, speed, control));
         StabilityPoint& here = locus.back();
         if (!here.has_spectrum()) continue;
-        if (previous != nullptr) dynamics::carry_names(previous->spectrum, here.spectrum);
+        if (previous != nullptr) follow(v, roll_rad, control, previous->spectrum, previous_speed, here.spectrum, speed, 0);
         previous = &here;
+        previous_speed = speed;
     }
     return locus;
 }

@@ -1,0 +1,83 @@
+// Following modes along a root locus by eigenvector continuity (MODEL.md
+// §12, issue 9 item 3; solver/stability.hpp root_locus): the names of a
+// speed do not depend on the locus' step, and the weave's eigenvalue is
+// continuous through 5–6 m/s, where on the default bike at 45° roll and the
+// GSX-R1000 upright the weave's real part falls by ~7 s⁻¹ and slow tyre-lag
+// and capsize roots cross it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "io/vehicle_loader.hpp"
+#include "solver/stability.hpp"
+#include "support/files.hpp"
+#include "support/reference_vehicles.hpp"
+
+namespace steadyturn {
+namespace {
+
+using test::deg;
+
+std::vector<double> speeds(double from, double to, double step) {
+    std::vector<double> out;
+    const int n = static_cast<int>(std::lround((to - from) / step));
+    for (int k = 0; k <= n; ++k) out.push_back(from + k * step);
+    return out;
+}
+
+std::complex<double> weave_at(const solver::StabilityPoint& p) {
+    const dynamics::Mode* w = dynamics::find_mode(p.spectrum, "weave");
+    EXPECT_NE(w, nullptr) << "no weave at " << p.point.speed_mps << " m/s";
+    return w != nullptr ? w->eigenvalue : std::complex<double>(NAN, NAN);
+}
+
+struct LocusCase {
+    const char* name;
+    const char* bike;
+    double roll_deg;
+};
+
+class ModeTracking : public ::testing::TestWithParam<LocusCase> {};
+
+// The locus over 5–6 m/s at steps 1, 0.5 and 0.1 m/s (1 m/s: the README's
+// `--speed 5:60:1m/s`): the weave at the common
+// speeds is the same eigenvalue (to 1e-9 relative: the trims are the same
+// solves, so the spectra agree to round-off), and along the 0.1 m/s locus
+// the weave moves by less than its rate of change allows: each step's jump
+// is below 3 × (its mean jump), i.e. no jump onto another root (the weave
+// moves 0.4–1.1 s⁻¹ per 0.1 m/s here; the roots it could be confused with
+// lie 1–5 s⁻¹ away).
+TEST_P(ModeTracking, WeaveIsContinuousAndIndependentOfTheStep) {
+    const vehicle::Vehicle v = io::load_vehicle_file(test::source_path(GetParam().bike)).vehicle;
+    const double roll = deg(GetParam().roll_deg);
+    const auto fine = solver::root_locus(v, roll, speeds(5.0, 6.0, 0.1), dynamics::Control::free);
+    ASSERT_EQ(fine.size(), 11u);
+    for (const double step : {1.0, 0.5}) {
+        const auto coarse = solver::root_locus(v, roll, speeds(5.0, 6.0, step), dynamics::Control::free);
+        const std::size_t every = static_cast<std::size_t>(std::lround(step / 0.1));
+        for (std::size_t k = 0; k < coarse.size(); ++k) {
+            const std::complex<double> a = weave_at(coarse[k]), b = weave_at(fine[every * k]);
+            EXPECT_LT(std::abs(a - b), 1e-9 * std::abs(b))
+                << "step " << step << ", at " << 5.0 + step * k << " m/s: " << a << " vs " << b;
+        }
+    }
+    std::vector<double> jumps;
+    for (std::size_t k = 1; k < fine.size(); ++k) jumps.push_back(std::abs(weave_at(fine[k]) - weave_at(fine[k - 1])));
+    double mean = 0.0;
+    for (double j : jumps) mean += j / static_cast<double>(jumps.size());
+    for (std::size_t k = 0; k < jumps.size(); ++k) {
+        EXPECT_LT(jumps[k], 3.0 * mean) << "weave jumps between " << 5.0 + 0.1 * k << " and " << 5.1 + 0.1 * k << " m/s";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Loci, ModeTracking,
+                         ::testing::Values(LocusCase{"DefaultBikeAt45", "params/sport-touring-650.yaml", 45.0},
+                                           LocusCase{"Gsxr1000Upright", "params/sel2004-gsxr1000.yaml", 0.0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace steadyturn
