@@ -73,9 +73,12 @@ std::string variant_label(const Variant& variant) {
     return label.empty() ? "base" : label;
 }
 
-const std::string& leading_text(const std::vector<io::LeadingCell>& cells, std::string_view name) {
+// A leading cell for the table: text, and the variant's values, as they
+// are; the trim's and the modes' numbers rounded for people
+// (io/text_table.hpp) like the point's columns beside them.
+std::string leading_text(const std::vector<io::LeadingCell>& cells, std::string_view name, bool as_given) {
     for (const io::LeadingCell& c : cells) {
-        if (c.name == name) return c.text;
+        if (c.name == name) return c.is_text || as_given ? c.text : io::readable_cell(c.text);
     }
     throw std::logic_error("no leading cell " + std::string(name));
 }
@@ -140,11 +143,12 @@ void write_trims(const SweepOptions& options, const io::VehicleVariants& variant
             for (std::string_view name : io::stability_summary_columns()) text.header.emplace_back(name);
         }
         const std::size_t leading_count = text.header.size();
+        const std::size_t variant_count = factorial.front().size();
         text.header.insert(text.header.end(), std::begin(kTableColumns), std::end(kTableColumns));
         for (std::size_t k = 0; k < points.size(); ++k) {
             std::vector<std::string> row;
             for (std::size_t c = 0; c < text.header.size(); ++c) {
-                row.push_back(c < leading_count ? leading_text(leading[k], text.header[c])
+                row.push_back(c < leading_count ? leading_text(leading[k], text.header[c], c < variant_count)
                                                 : io::readable_cell(io::cell(point_column(text.header[c]), points[k])));
             }
             text.rows.push_back(std::move(row));
