@@ -14,7 +14,7 @@ namespace {
 
 // Derivatives in an even number of slots (one spare beyond the 11 state
 // components): Eigen then moves them in two-double SIMD packets, which made
-// A (the bulk of `map --stability`'s cost) about ?× cheaper
+// A (the bulk of `map --stability`'s cost) about a fifth cheaper
 // (docs/stability.md); the spare slot's derivative is always zero.
 inline constexpr int kDerivativeSlots = kMaxStateSize + kMaxStateSize % 2;
 using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDerivativeSlots, 1>>;

@@ -112,6 +112,34 @@ TEST(SweepCli, TableIsAHeaderAndOneLinePerTrim) {
     EXPECT_EQ(r.out.rfind("front.LKYC  target", 0), 0u) << r.out;
 }
 
+// Tables are for people (issue 12 item 4): the trim's and the modes' cells
+// of `sweep --stability --format table` show at most 6 significant digits,
+// like the point's columns beside them (before: 15).
+TEST(SweepCli, StabilityTableShowsReadableDigits) {
+    const auto r = run_command({STEADYTURN_BINARY, "sweep", "--set", "front.LKYC=0.9,1.1", "--trim", "60km/h@30deg",
+                                "--stability", "--format", "table"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::string line, word;
+    std::getline(lines, line);  // the header
+    int numbers = 0;
+    while (std::getline(lines, line)) {
+        std::istringstream words(line);
+        while (words >> word) {
+            std::string digits;
+            for (char c : word.substr(0, word.find_first_of("eE"))) {
+                if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
+            }
+            if (digits.empty() || !(std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-')) continue;
+            ++numbers;
+            const std::size_t first = digits.find_first_not_of('0');
+            const std::size_t significant = first == std::string::npos ? 0 : digits.size() - first;
+            EXPECT_LE(significant, 6u) << word << " in " << line;
+        }
+    }
+    EXPECT_GT(numbers, 20);
+}
+
 TEST(SweepCli, FullFactorialOfMotorcycleParameters) {
     const auto r = run_command({STEADYTURN_BINARY, "sweep", "--set", "bike.rider.mass_kg=60,90", "--set",
                                 "bike.geometry.trail_m=0.09:0.12:0.03", "--trim", "40km/h@30m"});
