@@ -300,6 +300,20 @@ std::vector<Assignment> assign(const Spectrum& previous, const Spectrum& current
 
 bool generic(const std::string& name) { return name == "real" || name == "oscillatory"; }
 
+// The mode among `candidates` of `other` whose shape `mode` matches best, or −1.
+int best_match(const Mode& mode, const Spectrum& other, const std::vector<int>& candidates) {
+    int best = -1;
+    double score = -1.0;
+    for (int c : candidates) {
+        const double sc = similarity(mode, other.modes[c]);
+        if (sc > score) {
+            score = sc;
+            best = c;
+        }
+    }
+    return best;
+}
+
 void carry_names(const Spectrum& previous, Spectrum& current) {
     const std::vector<int> old_reps = representatives(previous);
     const std::vector<int> new_reps = representatives(current);
@@ -316,30 +330,14 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
     // stays capsize).
     for (int o : old_reps) {
         if (old_used[o] || generic(previous.modes[o].name)) continue;
-        int best = -1;
-        double score = -1.0;
-        for (int c : new_reps) {
-            const double sc = similarity(previous.modes[o], current.modes[c]);
-            if (sc > score) {
-                score = sc;
-                best = c;
-            }
-        }
+        const int best = best_match(previous.modes[o], current, new_reps);
         if (best >= 0 && generic(current.modes[best].name)) name_pair(current, best, previous.modes[o].name);
     }
     // More modes than before (a pair split into two real roots): each extra
     // takes the name of the previous mode it matches best.
     for (int c : new_reps) {
         if (new_done[c]) continue;
-        int best = -1;
-        double score = -1.0;
-        for (int o : old_reps) {
-            const double sc = similarity(previous.modes[o], current.modes[c]);
-            if (sc > score) {
-                score = sc;
-                best = o;
-            }
-        }
+        const int best = best_match(current.modes[c], previous, old_reps);
         if (best >= 0) name_pair(current, c, previous.modes[best].name);
     }
     // A generic name follows the kind of the mode it lands on.

@@ -189,6 +189,28 @@ struct RollTurns {
     std::vector<PointResult> turns;  // the solved ones, first crossing first
 };
 
+// Illinois regula falsi on a bracket [a, b] with f(a), f(b) of opposite
+// signs: the secant root, and the end whose sign f takes moves there; an
+// end kept twice in a row has its f halved (superlinear, never stalls).
+struct Illinois {
+    double a, f_a, b, f_b;
+    int kept = 0;  // −1: a kept last time, +1: b
+    double next() const { return (a * f_b - b * f_a) / (f_b - f_a); }
+    void update(double x, double f) {
+        if ((f > 0.0) == (f_a > 0.0)) {
+            a = x;
+            f_a = f;
+            if (kept == +1) f_b *= 0.5;
+            kept = +1;
+        } else {
+            b = x;
+            f_b = f;
+            if (kept == -1) f_a *= 0.5;
+            kept = -1;
+        }
+    }
+};
+
 // The speed tolerance of the further crossings: that of the speed point
 // (solver/arc_point.cpp), which the exact solves' polish allows.
 constexpr double kSpeedTolerance_rel = 1e-12;
@@ -196,27 +218,16 @@ constexpr int kCrossingIterations = 60;
 
 std::optional<PointResult> speed_crossing_on_steer(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t i,
                                                    double speed_mps, const TrimOptions& options, int& solves) {
-    double lo = arc.node(i).steer_rad, hi = arc.node(i + 1).steer_rad;
-    double f_lo = arc.node(i).speed_mps - speed_mps, f_hi = arc.node(i + 1).speed_mps - speed_mps;
-    int side = 0;
+    Illinois bracket{arc.node(i).steer_rad, arc.node(i).speed_mps - speed_mps, arc.node(i + 1).steer_rad,
+                     arc.node(i + 1).speed_mps - speed_mps};
     for (int k = 0; k < kCrossingIterations; ++k) {
-        const double steer = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        const double steer = bracket.next();
         const PointResult p = solve_steer_on_arc(v, arc, steer, options.point);
         ++solves;
         if (p.status != PointStatus::solved) return std::nullopt;
         const double f = p.speed_mps - speed_mps;
         if (std::abs(f) < kSpeedTolerance_rel * speed_mps) return p;
-        if ((f > 0.0) == (f_lo > 0.0)) {
-            lo = steer;
-            f_lo = f;
-            if (side == -1) f_hi *= 0.5;
-            side = -1;
-        } else {
-            hi = steer;
-            f_hi = f;
-            if (side == +1) f_lo *= 0.5;
-            side = +1;
-        }
+        bracket.update(steer, f);
     }
     return std::nullopt;
 }
@@ -262,25 +273,15 @@ std::optional<PointResult> close_bracket(const vehicle::Vehicle& v, double sense
                                          int& iterations) {
     PointResult p = at_hi;
     double e = e_hi;
-    int side = 0;
+    Illinois bracket{lo, e_lo, hi, e_hi};
     for (; iterations < options.newton.max_iterations && std::abs(e) >= options.newton.residual_tolerance;
          ++iterations) {
-        const double roll = (lo * e_hi - hi * e_lo) / (e_hi - e_lo);
+        const double roll = bracket.next();
         const RollTurns t = turns_at_speed(v, sense * roll, speed, options, solves);
         if (t.turns.size() <= j) return std::nullopt;
         p = t.turns[j];
         e = radius_error(p, radius);
-        if ((e > 0.0) == (e_lo > 0.0)) {
-            lo = roll;
-            e_lo = e;
-            if (side == +1) e_hi *= 0.5;
-            side = +1;
-        } else {
-            hi = roll;
-            e_hi = e;
-            if (side == -1) e_lo *= 0.5;
-            side = -1;
-        }
+        bracket.update(roll, e);
     }
     if (std::abs(e) >= options.newton.residual_tolerance) return std::nullopt;
     return p;
