@@ -12,12 +12,7 @@
 namespace steadyturn::dynamics {
 namespace {
 
-// Derivatives in an even number of slots (one spare beyond the 11 state
-// components): Eigen then moves them in two-double SIMD packets, which made
-// A (the bulk of `map --stability`'s cost) about a fifth cheaper
-// (docs/stability.md); the spare slot's derivative is always zero.
-inline constexpr int kDerivativeSlots = kMaxStateSize + kMaxStateSize % 2;
-using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDerivativeSlots, 1>>;
+using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxStateSize, 1>>;
 using LoadMatrix = UnknownsMatrix;
 
 // Newton on the loads (MODEL.md §12): only the Magic Formula's N-dependence
@@ -247,7 +242,7 @@ bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMa
     const LoadSolve* solve = &solved;
     const int n = m.layout.size;
     DynState<DualX> xd(n);
-    for (int i = 0; i < n; ++i) xd[i] = DualX(x[i], kDerivativeSlots, i);
+    for (int i = 0; i < n; ++i) xd[i] = DualX(x[i], kMaxStateSize, i);
     const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, xd);
     if (!k) return false;
     const Unknowns<DualX> e = equations(m, *k, as_constants<DualX>(solve->z));
