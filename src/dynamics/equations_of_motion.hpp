@@ -187,6 +187,9 @@ Mat3<S> wheel_inertia(const vehicle::Wheel& w, const Vec3<S>& axis) {
 
 }  // namespace eom_detail
 
+template <class S>
+void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S>& k);
+
 // The kinematics at state x (laid out as m.layout) into k; false when the
 // pitch root does not exist. (In place: Kinematics holds the nine partial
 // velocities, too large to copy on every evaluation.)
@@ -201,6 +204,18 @@ bool kinematics_into(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
     if (!pose) return false;
     k.pose = *pose;
     k.partials = partial_velocities(k.pose);
+    kinematics_from_pose(m, x, k);
+    return true;
+}
+
+// The rest of the kinematics at state x when k.pose and k.partials are set
+// already (they depend on (φ, δ) only): the speeds, dependent ones solved,
+// the velocities and the slips.
+template <class S>
+void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
+    using std::abs;
+    const StateLayout& L = m.layout;
+    auto get = [&](Component c, double otherwise) { return L.has(c) ? x[L.at(c)] : S(otherwise); };
     Speeds<S> s = Speeds<S>::Zero();
     s[kRollRate] = x[L.at(kRollRateState)];
     s[kSteerRate] = get(kSteerRateState, 0.0);
@@ -229,7 +244,6 @@ bool kinematics_into(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
         k.force_slip[i] = L.has(lag[i]) ? x[L.at(lag[i])] : k.slip[i];
         k.kappa[i] = S(-k.velocity[material[i]].dot(w.heading) / k.contact_speed[i]);
     }
-    return true;
 }
 
 // The same, returned (or empty).

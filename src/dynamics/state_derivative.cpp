@@ -262,7 +262,147 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
     return e;
 }
 
+namespace {
+
+// The pose and the partial velocities depend on (φ, δ) only: they are
+// differentiated in those two directions and then lifted into the state's
+// derivative vector (zero in every other direction).
+using DualQ = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2, 1>>;
+
+struct Lift {
+    std::array<int, 2> at{-1, -1};  // the state index of φ and δ (−1: δ locked)
+
+    DualX operator()(const DualQ& a) const {
+        DualX out(a.value(), DualX::DerType::Zero());
+        for (int d = 0; d < 2; ++d) {
+            if (at[d] >= 0) out.derivatives()[at[d]] = a.derivatives()[d];
+        }
+        return out;
+    }
+    Vec3<DualX> operator()(const Vec3<DualQ>& a) const { return {(*this)(a[0]), (*this)(a[1]), (*this)(a[2])}; }
+    Mat3<DualX> operator()(const Mat3<DualQ>& a) const {
+        Mat3<DualX> out;
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) out(i, j) = (*this)(a(i, j));
+        }
+        return out;
+    }
+    WheelGeometry<DualX> operator()(const WheelGeometry<DualQ>& w) const {
+        return {(*this)(w.centre),   (*this)(w.axis),    (*this)(w.down),          (*this)(w.contact),
+                (*this)(w.heading),  (*this)(w.lateral), (*this)(w.camber),        (*this)(w.rolling_radius),
+                w.outer_radius_m,    w.crown_radius_m};
+    }
+    Pose<DualX> operator()(const Pose<DualQ>& p) const {
+        return {(*this)(p.roll),
+                (*this)(p.steer),
+                (*this)(p.pitch),
+                (*this)(p.rear_rotation),
+                (*this)(p.front_rotation),
+                (*this)(p.pitch_axis),
+                (*this)(p.steer_axis),
+                (*this)(p.steer_point),
+                (*this)(p.rear_frame_centre),
+                (*this)(p.front_frame_centre),
+                (*this)(p.centre_of_pressure),
+                (*this)(p.rear_frame_inertia),
+                (*this)(p.front_frame_inertia),
+                (*this)(p.rear),
+                (*this)(p.front)};
+    }
+};
+
+// The differentiated kinematics at x: the pose and the partial velocities in
+// the two directions (φ, δ), lifted; the rest in all of them.
+bool kinematics_by_coordinates(const Model& m, const StateVector& x, const DynState<DualX>& xd,
+                               Kinematics<DualX>& k) {
+    const StateLayout& L = m.layout;
+    Lift lift;
+    lift.at[0] = L.at(kRoll);
+    lift.at[1] = L.has(kSteer) ? L.at(kSteer) : -1;
+    const DualQ roll(x[L.at(kRoll)], 2, 0);
+    const DualQ steer = L.has(kSteer) ? DualQ(x[L.at(kSteer)], 2, 1) : DualQ(m.locked_steer_rad);
+    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, roll, steer, m.pitch_guess_rad);
+    if (!pose) return false;
+    k.pose = lift(*pose);
+    for (int j = 0; j < kSpeedCount; ++j) {
+        const Velocities<DualQ> partial = velocities<DualQ>(*pose, Speeds<DualQ>::Unit(j));
+        for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = lift(partial[i]);
+    }
+    kinematics_from_pose(m, xd, k);
+    return true;
+}
+
+// Each slipping tyre's law at the solved load (a constant here: the implicit
+// step below carries the loads' derivatives) in its three inputs λ′, γ, κ,
+// then chained into the state directions.
+using DualTyre = Eigen::AutoDiffScalar<Eigen::Matrix<double, 3, 1>>;
+
+std::array<tyre::TyreForces<DualX>, 2> laws_by_inputs(const Model& m, const Kinematics<DualX>& k,
+                                                      const Unknowns<double>& z) {
+    std::array<tyre::TyreForces<DualX>, 2> laws;
+    for (int i = 0; i < 2; ++i) {
+        const tyre::Tyre& t = i == 0 ? m.vehicle->rear_wheel.tyre : m.vehicle->front_wheel.tyre;
+        if (is_rigid(t)) {
+            laws[i] = {DualX(0.0), DualX(0.0), DualX(0.0)};  // not read for a rigid tyre
+            continue;
+        }
+        const DualX& camber = (i == 0 ? k.pose.rear : k.pose.front).camber;
+        const std::array<const DualX*, 3> input{&k.force_slip[i], &camber, &k.kappa[i]};
+        const tyre::TyreForces<DualTyre> f = tyre::tyre_forces<DualTyre>(
+            t, DualTyre(input[0]->value(), 3, 0), DualTyre(input[1]->value(), 3, 1),
+            DualTyre(z[i == 0 ? kLoadRear : kLoadFront]), DualTyre(input[2]->value(), 3, 2));
+        auto chain = [&](const DualTyre& out) {
+            DualX r(out.value(), DualX::DerType::Zero());
+            for (int d = 0; d < 3; ++d) r.derivatives() += out.derivatives()[d] * input[d]->derivatives();
+            return r;
+        };
+        laws[i] = {chain(f.Fx_N), chain(f.Fy_N), chain(f.Mz_Nm)};
+    }
+    return laws;
+}
+
+// ẋ and A from the differentiated kinematics and the solved loads.
+void rate_and_jacobian(const Model& m, const LoadSolve& solve, const Kinematics<DualX>& k, StateVector& rate,
+                       SystemMatrix& A, SpeedJacobian* speeds) {
+    const int n = m.layout.size;
+    const std::array<tyre::TyreForces<DualX>, 2> laws = laws_by_inputs(m, k, solve.z);
+    const Unknowns<DualX> e = equations(m, k, as_constants<DualX>(solve.z), &laws);
+    const Unknowns<DualX> z = implicit_step<DualX>(solve.z, solve.lu, e);
+    const DynState<DualX> r = rate_of(m, k, z);
+    rate.resize(n);
+    A.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+        rate[i] = r[i].value();
+        A.row(i) = r[i].derivatives().head(n).transpose();
+    }
+    if (speeds != nullptr) {
+        speeds->resize(kSpeedCount, n);
+        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k.speeds[i].derivatives().head(n).transpose();
+    }
+}
+
+DynState<DualX> seeded_state(const StateVector& x) {
+    const Eigen::Index n = x.size();
+    DynState<DualX> xd(n);
+    for (Eigen::Index i = 0; i < n; ++i) xd[i] = DualX(x[i], kMaxStateSize, i);
+    return xd;
+}
+
+}  // namespace
+
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A, SpeedJacobian* speeds) {
+    LoadSolve solved;
+    if (!solve_loads(m, x, nullptr, true, solved)) return false;
+    const DynState<DualX> xd = seeded_state(x);
+    // Large (the partial velocities): built in place.
+    Kinematics<DualX> k;
+    if (!kinematics_by_coordinates(m, x, xd, k)) return false;
+    rate_and_jacobian(m, solved, k, rate, A, speeds);
+    return true;
+}
+
+bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
+                                SpeedJacobian* speeds) {
     LoadSolve solved;
     if (!solve_loads(m, x, nullptr, true, solved)) return false;
     const LoadSolve* solve = &solved;

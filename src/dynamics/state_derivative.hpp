@@ -66,7 +66,15 @@ std::optional<StateRate> state_rate(const Model& m, const StateVector& x, const 
 using SpeedJacobian = Eigen::Matrix<double, kSpeedCount, Eigen::Dynamic, 0, kSpeedCount, kMaxStateSize>;
 
 // ẋ and A = ∂ẋ/∂x at x; false when evaluate() would be empty.
+// The pose and the partial velocities (functions of φ, δ alone) are
+// differentiated in those two directions only, the rest in all of them.
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
                SpeedJacobian* speeds = nullptr);
+
+// The same by forward AutoDiff in every state direction through everything
+// (the pose and partial velocities included): the independent route the
+// tests compare linearise() with.
+bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
+                                SpeedJacobian* speeds = nullptr);
 
 }  // namespace steadyturn::dynamics

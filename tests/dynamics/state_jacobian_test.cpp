@@ -1,0 +1,117 @@
+// The exact A = ∂ẋ/∂x of dynamics::linearise (the pose and the partial
+// velocities differentiated in the two directions φ, δ only, then lifted)
+// equals forward AutoDiff in every state direction through the whole model
+// (dynamics::linearise_by_full_autodiff), at general non-steady states:
+// rigid tyres (the benchmark), Magic Formula tyres with lag and rolling
+// resistance (the default motorcycle), linear tyres with lag, free and fixed
+// control. Both routes are exact; they differ by round-off only.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "dynamics/state_derivative.hpp"
+#include "io/vehicle_loader.hpp"
+#include "support/files.hpp"
+#include "support/reference_vehicles.hpp"
+
+namespace steadyturn::dynamics {
+namespace {
+
+// Per row, relative to the row's largest entry (the entries of a row share
+// units): sums of products carry ~1e3–1e4 ε of it.
+constexpr double kRowRelativeTolerance = 1e-12;
+
+// The largest row-relative difference over the trials (for the report).
+double expect_same_state_jacobian(const vehicle::Vehicle& v, Control control) {
+    const Model m = make_model(v, control, 0.9, 12.0, 0.03);
+    std::mt19937 random(20261216);
+    std::uniform_real_distribution<double> angle(-0.6, 0.6), rate(-2.0, 2.0), unit(-1.0, 1.0);
+    double worst = 0.0;
+    for (int trial = 0; trial < 10; ++trial) {
+        StateVector x(m.layout.size);
+        auto put = [&](Component c, double value) {
+            if (m.layout.has(c)) x[m.layout.at(c)] = value;
+        };
+        const double forward_mps = 8.0 + 10.0 * (unit(random) + 1.0);
+        put(kRoll, angle(random));
+        put(kSteer, 0.1 * angle(random));
+        put(kRollRateState, rate(random));
+        put(kSteerRateState, rate(random));
+        put(kForwardState, forward_mps);
+        put(kSidewaysState, 0.5 * unit(random));
+        put(kYawRateState, 0.5 * unit(random));
+        put(kRearSpinState, -forward_mps / v.rear_wheel.tyre.geometry.outer_radius_m * (1.0 + 0.02 * unit(random)));
+        put(kFrontSpinState, -forward_mps / v.front_wheel.tyre.geometry.outer_radius_m * (1.0 + 0.02 * unit(random)));
+        put(kRearLag, 0.02 * unit(random));
+        put(kFrontLag, 0.02 * unit(random));
+        StateVector rate_new, rate_ref;
+        SystemMatrix A_new, A_ref;
+        SpeedJacobian speeds_new, speeds_ref;
+        const bool new_ok = linearise(m, x, rate_new, A_new, &speeds_new);
+        const bool ref_ok = linearise_by_full_autodiff(m, x, rate_ref, A_ref, &speeds_ref);
+        EXPECT_TRUE(new_ok) << "trial " << trial;
+        EXPECT_TRUE(ref_ok) << "trial " << trial;
+        if (!new_ok || !ref_ok) return worst;
+        EXPECT_EQ(A_new.rows(), A_ref.rows());
+        EXPECT_EQ(A_new.cols(), A_ref.cols());
+        if (A_new.rows() != A_ref.rows() || A_new.cols() != A_ref.cols()) return worst;
+        // The values come from the same double solve.
+        EXPECT_EQ((rate_new - rate_ref).cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
+        for (Eigen::Index i = 0; i < A_ref.rows(); ++i) {
+            const double scale = A_ref.row(i).cwiseAbs().maxCoeff();
+            if (scale == 0.0) {
+                EXPECT_EQ(A_new.row(i).cwiseAbs().maxCoeff(), 0.0) << "trial " << trial << " row " << i;
+                continue;
+            }
+            const double error = (A_new.row(i) - A_ref.row(i)).cwiseAbs().maxCoeff() / scale;
+            worst = std::max(worst, error);
+            EXPECT_LE(error, kRowRelativeTolerance) << "trial " << trial << " row " << i << "\nnew       "
+                                                    << A_new.row(i) << "\nreference " << A_ref.row(i);
+        }
+        for (int i = 0; i < kSpeedCount; ++i) {
+            const double scale = speeds_ref.row(i).cwiseAbs().maxCoeff();
+            EXPECT_LE((speeds_new.row(i) - speeds_ref.row(i)).cwiseAbs().maxCoeff(), kRowRelativeTolerance * scale)
+                << "trial " << trial << " speed " << i;
+        }
+    }
+    return worst;
+}
+
+vehicle::Vehicle default_bike() {
+    return io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
+}
+
+TEST(StateJacobian, RigidTyresBenchmark) {
+    const double free = expect_same_state_jacobian(test::benchmark_bicycle(), Control::free);
+    const double fixed = expect_same_state_jacobian(test::benchmark_bicycle(), Control::fixed);
+    std::printf("benchmark bicycle: worst row-relative |ΔA| %.2e (free), %.2e (fixed)\n", free, fixed);
+}
+
+TEST(StateJacobian, MagicFormulaDefaultBike) {
+    const double free = expect_same_state_jacobian(default_bike(), Control::free);
+    const double fixed = expect_same_state_jacobian(default_bike(), Control::fixed);
+    std::printf("default bike (Magic Formula, lag): worst row-relative |ΔA| %.2e (free), %.2e (fixed)\n", free,
+                fixed);
+}
+
+TEST(StateJacobian, LinearTyresDefaultBike) {
+    vehicle::Vehicle v = default_bike();
+    for (vehicle::Wheel* w : {&v.rear_wheel, &v.front_wheel}) {
+        w->tyre.kind = tyre::TyreModelKind::linear;
+        w->tyre.linear = {};
+        w->tyre.linear.slip_stiffness_per_rad = 12.0;
+        w->tyre.linear.camber_stiffness_per_rad = 1.1;
+        w->tyre.linear.kappa_stiffness = 15.0;
+        w->tyre.linear.pneumatic_trail_m = 0.03;
+        w->tyre.linear.twisting_m_per_rad = 0.01;
+        w->tyre.linear.relaxation_length_m = 0.2;
+    }
+    const double free = expect_same_state_jacobian(v, Control::free);
+    std::printf("default bike, linear tyres: worst row-relative |ΔA| %.2e (free)\n", free);
+}
+
+}  // namespace
+}  // namespace steadyturn::dynamics
