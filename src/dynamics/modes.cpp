@@ -72,12 +72,12 @@ double similarity(const Mode& a, const Mode& b) {
 
 }  // namespace
 
-Spectrum spectrum(const Model& m, const StateVector& x) {
+Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) {
     Spectrum out;
     StateVector rate;
     SystemMatrix A;
     SpeedJacobian speeds;
-    if (!linearise(m, x, rate, A, &speeds)) return out;
+    if (!linearise(m, x, rate, A, &speeds, guess)) return out;
     const int n = m.layout.size;
     out.trace = A.trace();
     // Fixed-capacity matrices throughout: no heap allocation per point.

@@ -55,9 +55,10 @@ struct Spectrum {
     double trace = 0.0;
 };
 
+// `guess` (optional) starts the load solve (a steady turn's own loads).
 // The spectrum at state x of model m; empty modes when the dynamics cannot
 // be evaluated there.
-Spectrum spectrum(const Model& m, const StateVector& x);
+Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess = nullptr);
 
 // Names carried from `previous` (a neighbour on a sweep) by eigenvector
 // continuity instead of the rules: each mode takes the name of the previous

@@ -390,9 +390,10 @@ DynState<DualX> seeded_state(const StateVector& x) {
 
 }  // namespace
 
-bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A, SpeedJacobian* speeds) {
+bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A, SpeedJacobian* speeds,
+               const LoadGuess* guess) {
     LoadSolve solved;
-    if (!solve_loads(m, x, nullptr, true, solved)) return false;
+    if (!solve_loads(m, x, guess, true, solved)) return false;
     const DynState<DualX> xd = seeded_state(x);
     // Large (the partial velocities): built in place.
     Kinematics<DualX> k;

@@ -68,8 +68,9 @@ using SpeedJacobian = Eigen::Matrix<double, kSpeedCount, Eigen::Dynamic, 0, kSpe
 // ẋ and A = ∂ẋ/∂x at x; false when evaluate() would be empty.
 // The pose and the partial velocities (functions of φ, δ alone) are
 // differentiated in those two directions only, the rest in all of them.
+// `guess` (optional) starts the load solve, as for evaluate().
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
-               SpeedJacobian* speeds = nullptr);
+               SpeedJacobian* speeds = nullptr, const LoadGuess* guess = nullptr);
 
 // The same by forward AutoDiff in every state direction through everything
 // (the pose and partial velocities included): the independent route the

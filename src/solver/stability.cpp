@@ -124,7 +124,13 @@ std::vector<dynamics::Spectrum> map_spectra(const vehicle::Vehicle& v, const std
         for (std::size_t i = next++; i < points.size(); i = next++) {
             if (points[i].status != PointStatus::solved) continue;
             const dynamics::RelativeEquilibrium eq = dynamics::relative_equilibrium(v, points[i], control);
-            out[i] = dynamics::spectrum(eq.model, eq.state);
+            // The turn's own loads start the load solve (the map's solve
+            // has them): no fresh Jacobian on the way.
+            const PointResult& p = points[i];
+            const dynamics::LoadGuess guess{{p.rear.load_N, p.front.load_N},
+                                            {p.rear.longitudinal_force_N, p.front.longitudinal_force_N},
+                                            {p.rear.lateral_force_N, p.front.lateral_force_N}};
+            out[i] = dynamics::spectrum(eq.model, eq.state, &guess);
         }
     };
     std::vector<std::thread> pool;
