@@ -361,12 +361,14 @@ std::array<tyre::TyreForces<DualX>, 2> laws_by_inputs(const Model& m, const Kine
     return laws;
 }
 
-// ẋ and A from the differentiated kinematics and the solved loads.
-void rate_and_jacobian(const Model& m, const LoadSolve& solve, const Kinematics<DualX>& k, StateVector& rate,
-                       SystemMatrix& A, SpeedJacobian* speeds) {
+// ẋ and A from the differentiated kinematics and the solved loads. `laws`:
+// the tyre laws already differentiated into the state directions, or null
+// for the equations to differentiate them through k themselves.
+void rate_and_jacobian(const Model& m, const LoadSolve& solve, const Kinematics<DualX>& k,
+                       const std::array<tyre::TyreForces<DualX>, 2>* laws, StateVector& rate, SystemMatrix& A,
+                       SpeedJacobian* speeds) {
     const int n = m.layout.size;
-    const std::array<tyre::TyreForces<DualX>, 2> laws = laws_by_inputs(m, k, solve.z);
-    const Unknowns<DualX> e = equations(m, k, as_constants<DualX>(solve.z), &laws);
+    const Unknowns<DualX> e = equations(m, k, as_constants<DualX>(solve.z), laws);
     const Unknowns<DualX> z = implicit_step<DualX>(solve.z, solve.lu, e);
     const DynState<DualX> r = rate_of(m, k, z);
     rate.resize(n);
@@ -398,7 +400,8 @@ bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMa
     // Large (the partial velocities): built in place.
     Kinematics<DualX> k;
     if (!kinematics_by_coordinates(m, x, xd, k)) return false;
-    rate_and_jacobian(m, solved, k, rate, A, speeds);
+    const std::array<tyre::TyreForces<DualX>, 2> laws = laws_by_inputs(m, k, solved.z);
+    rate_and_jacobian(m, solved, k, &laws, rate, A, speeds);
     return true;
 }
 
@@ -406,25 +409,9 @@ bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVecto
                                 SpeedJacobian* speeds) {
     LoadSolve solved;
     if (!solve_loads(m, x, nullptr, true, solved)) return false;
-    const LoadSolve* solve = &solved;
-    const int n = m.layout.size;
-    DynState<DualX> xd(n);
-    for (int i = 0; i < n; ++i) xd[i] = DualX(x[i], kMaxStateSize, i);
-    const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, xd);
+    const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, seeded_state(x));
     if (!k) return false;
-    const Unknowns<DualX> e = equations(m, *k, as_constants<DualX>(solve->z));
-    const Unknowns<DualX> z = implicit_step<DualX>(solve->z, solve->lu, e);
-    const DynState<DualX> r = rate_of(m, *k, z);
-    rate.resize(n);
-    A.resize(n, n);
-    for (int i = 0; i < n; ++i) {
-        rate[i] = r[i].value();
-        A.row(i) = r[i].derivatives().head(n).transpose();
-    }
-    if (speeds != nullptr) {
-        speeds->resize(kSpeedCount, n);
-        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k->speeds[i].derivatives().head(n).transpose();
-    }
+    rate_and_jacobian(m, solved, *k, nullptr, rate, A, speeds);
     return true;
 }
 
