@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/default_bike.hpp"
 #include "io/tyre_loader.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/arc_point.hpp"
@@ -30,9 +31,7 @@ using solver::kNaN;
 using solver::PointStatus;
 using test::deg;
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
-}
+using test::default_bike;
 
 // The default bike with the Sharp 2004 160/70 (one tyre for both wheels in
 // the seed's own study) on both wheels: another tyre, another arc.

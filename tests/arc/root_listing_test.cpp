@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "support/default_bike.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/root_listing.hpp"
 #include "support/csv_text.hpp"
@@ -23,9 +24,7 @@ using solver::NotAnswer;
 using solver::PointStatus;
 using test::deg;
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
-}
+using test::default_bike;
 
 const FoundRoot* root_near(const solver::RootListing& l, double speed_kmh, double tolerance_rel) {
     for (const FoundRoot& r : l.roots) {
@@ -48,7 +47,9 @@ void expect_a_listing_of_roots(const solver::RootListing& l, const vehicle::Vehi
     for (std::size_t i = 0; i < l.roots.size(); ++i) {
         EXPECT_LT(l.roots[i].point.residual_norm, 1e-10) << "root " << i + 1;  // MODEL.md §6: solved
         EXPECT_LT(std::abs(l.roots[i].point.rear.slip_rad), deg(90.0));
-        if (i > 0) EXPECT_NE(l.roots[i].why_not, NotAnswer::none);
+        if (i > 0) {
+            EXPECT_NE(l.roots[i].why_not, NotAnswer::none);
+        }
         for (std::size_t j = 0; j < i; ++j) {
             EXPECT_GT((l.roots[i].point.solution - l.roots[j].point.solution).norm(), 1e-6) << i << " " << j;
         }

@@ -13,10 +13,12 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "support/default_bike.hpp"
 #include "dynamics/state_derivative.hpp"
 #include "dynamics/unknowns_jacobian.hpp"
 #include "io/vehicle_loader.hpp"
 #include "support/files.hpp"
+#include "support/random_state.hpp"
 #include "support/reference_vehicles.hpp"
 
 namespace steadyturn::dynamics {
@@ -41,25 +43,10 @@ constexpr double kRowRelativeTolerance = 1e-12;
 void expect_same_jacobian(const vehicle::Vehicle& v, Control control) {
     const Model m = make_model(v, control, 0.9, 12.0, 0.03);
     std::mt19937 random(20261215);
-    std::uniform_real_distribution<double> angle(-0.6, 0.6), rate(-2.0, 2.0), unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> rate(-2.0, 2.0), unit(-1.0, 1.0);  // the unknowns, after the state
     const double weight_N = v.total_mass_kg() * v.gravity_mps2;
     for (int trial = 0; trial < 10; ++trial) {
-        StateVector x(m.layout.size);
-        auto put = [&](Component c, double value) {
-            if (m.layout.has(c)) x[m.layout.at(c)] = value;
-        };
-        const double forward_mps = 8.0 + 10.0 * (unit(random) + 1.0);
-        put(kRoll, angle(random));
-        put(kSteer, 0.1 * angle(random));
-        put(kRollRateState, rate(random));
-        put(kSteerRateState, rate(random));
-        put(kForwardState, forward_mps);
-        put(kSidewaysState, 0.5 * unit(random));
-        put(kYawRateState, 0.5 * unit(random));
-        put(kRearSpinState, -forward_mps / v.rear_wheel.tyre.geometry.outer_radius_m * (1.0 + 0.02 * unit(random)));
-        put(kFrontSpinState, -forward_mps / v.front_wheel.tyre.geometry.outer_radius_m * (1.0 + 0.02 * unit(random)));
-        put(kRearLag, 0.02 * unit(random));
-        put(kFrontLag, 0.02 * unit(random));
+        const StateVector x = test::random_state(m, v, random);
         const std::optional<Kinematics<double>> k = kinematics<double>(m, DynState<double>(x));
         ASSERT_TRUE(k.has_value());
         Unknowns<double> z;
@@ -79,9 +66,7 @@ void expect_same_jacobian(const vehicle::Vehicle& v, Control control) {
     }
 }
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
-}
+using test::default_bike;
 
 TEST(UnknownsJacobian, RigidTyresBenchmark) {
     expect_same_jacobian(test::benchmark_bicycle(), Control::free);

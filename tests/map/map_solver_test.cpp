@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "support/default_bike.hpp"
 #include "io/point_columns.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/map_solver.hpp"
@@ -28,9 +29,7 @@ using test::deg;
 using test::expect_same_point;
 using test::zero_scales;
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
-}
+using test::default_bike;
 
 std::vector<double> range_rad(double start_deg, double end_deg, double step_deg) {
     std::vector<double> values;

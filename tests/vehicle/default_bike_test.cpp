@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "support/default_bike.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/point_solver.hpp"
 #include "support/mirror.hpp"
@@ -20,9 +21,7 @@ using solver::PointStatus;
 using test::deg;
 using test::expect_mirrored;
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(std::string(STEADYTURN_SOURCE_DIR) + "/params/sport-touring-650.yaml").vehicle;
-}
+using test::default_bike;
 
 // 5 rolls × 4 steers = 20 points over roll 5–50°, steer 0.2–6°.
 const std::vector<double> kRolls_deg{5.0, 15.0, 27.0, 38.0, 50.0};

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "support/default_bike.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/point_solver.hpp"
 #include "support/mirror.hpp"
@@ -21,9 +22,7 @@ using solver::PointResult;
 using solver::PointStatus;
 using test::deg;
 
-vehicle::Vehicle default_bike() {
-    return io::load_vehicle_file(std::string(STEADYTURN_SOURCE_DIR) + "/params/sport-touring-650.yaml").vehicle;
-}
+using test::default_bike;
 
 // The published rBy3 makes mirrored points differ by ~1e-3 (MODEL.md §7);
 // without it a mirror is exact to round-off.
