@@ -299,7 +299,11 @@ int PrincipalArc::cover_all() {
 int PrincipalArc::cover_speed(double speed_mps) {
     int evaluations = 0;
     if (empty()) return evaluations;
-    while (step(-1, evaluations)) {
+    // Against the arc order the speed falls at every node (the first node
+    // that is not slower is the walking-pace end, which stops the trace), so
+    // once a node is below V* the arc up to it holds every crossing of V* on
+    // that side and the trace need go no further.
+    while (node(0).speed_mps >= speed_mps && step(-1, evaluations)) {
     }
     double fastest = 0.0;
     for (std::size_t i = 0; i < size(); ++i) fastest = std::max(fastest, node(i).speed_mps);

@@ -129,8 +129,9 @@ public:
     // Traces (if not done) until the arc has passed `steer_rad` or ended;
     // returns the residual evaluations this took (Jacobians count as one).
     int cover_steer(double steer_rad);
-    // Traces the whole low-speed side, then the high-speed side until a node
-    // is faster than `speed_mps` or the arc ends.
+    // Traces the low-speed side until a node is slower than `speed_mps` (or
+    // it ends), then the high-speed side until a node is faster than
+    // `speed_mps` or the arc ends.
     int cover_speed(double speed_mps);
     // Traces both ways until the trace stops (with stop_at_ends false: past
     // the ends, up to the limits of ArcOptions).
