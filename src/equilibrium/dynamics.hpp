@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "tyre/scalar_ops.hpp"
+#include "equilibrium/turn_centre.hpp"
 #include "equilibrium/tyre_law_derivatives.hpp"
 #include "equilibrium/unknowns.hpp"
 #include "tyre/tyre_model.hpp"
@@ -71,11 +72,6 @@ struct Dynamics {
 namespace detail {
 
 template <class T>
-T cross2(const Vec3<T>& a, const Vec3<T>& b) {
-    return a.x() * b.y() - a.y() * b.x();
-}
-
-template <class T>
 Vec3<T> cast(const Eigen::Vector3d& v) {
     return v.template cast<T>();
 }
@@ -105,9 +101,6 @@ Vec3<T> wheel_momentum_rate_unit(const vehicle::Wheel& wheel, const Eigen::Vecto
 template <class T>
 Dynamics<T> evaluate_dynamics(const vehicle::Vehicle& v, const vehicle::Configuration& c,
                               const StateVector<T>& x, bool rigid_laws) {
-    using std::cos;
-    using std::sin;
-    using std::sqrt;
     using detail::cast;
     Dynamics<T> d;
     d.omega_squared = x[kOmegaSquared];
@@ -117,20 +110,12 @@ Dynamics<T> evaluate_dynamics(const vehicle::Vehicle& v, const vehicle::Configur
     const std::array<const vehicle::Wheel*, 2> wheel{&v.rear_wheel, &v.front_wheel};
     const std::array<T, 2> slip{x[kSlipRear], x[kSlipFront]};
 
-    // MODEL.md §4: the velocity at each contact is its heading turned by −λ;
-    // C is where the road-plane normals to those velocities meet.
-    std::array<Vec3<T>, 2> normal;
-    for (int i = 0; i < 2; ++i) {
-        normal[i] = cast<T>(pose[i]->lateral) * cos(slip[i]) + cast<T>(pose[i]->heading) * sin(slip[i]);
-    }
-    const T det = detail::cross2(normal[kRear], normal[kFront]);
-    if (value_of(det) == 0.0) return d;  // parallel: no turn centre
-    const Vec3<T> gap = cast<T>(c.front.contact_m - c.rear.contact_m);
-    const T alpha = detail::cross2(gap, normal[kFront]) / det;  // C = P_r + α m_r
+    // MODEL.md §4: C, where the road-plane normals to the contact velocities meet.
+    const TurnCentre<T> centre = turn_centre(c, slip[kRear], slip[kFront]);
+    if (!centre.exists) return d;
     d.has_turn_centre = true;
-    d.turn_centre_m = cast<T>(c.rear.contact_m) + alpha * normal[kRear];
-    d.turn_centre_m.z() = T(0.0);
-    d.yaw_sign = tyre::sgn(alpha);
+    d.turn_centre_m = centre.centre_m;
+    d.yaw_sign = centre.yaw_sign;
     const Vec3<T> yaw_unit = d.yaw_sign * z;
     auto unit_velocity = [&](const Eigen::Vector3d& point) -> Vec3<T> {
         return yaw_unit.cross(cast<T>(point) - d.turn_centre_m);

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "dynamics/relative_equilibrium.hpp"
 #include "solver/point_steps.hpp"
+#include "solver/speed_newton.hpp"
 #include "vehicle/configuration.hpp"
 
 namespace steadyturn::solver {
@@ -38,6 +40,56 @@ PointResult solve_at(const vehicle::Vehicle& v, const PrincipalArc& arc, std::si
         inverse = arc.node(next ? segment + 1 : segment).inverse_jacobian;
     }
     return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
+}
+
+// The speed point by Newton on (x, δ) (solver/speed_newton.hpp) inside the
+// arc's segment that first reaches V*, from `predicted` or the interpolant
+// where the node speeds' linear interpolation crosses V*. Kept only when its
+// root is the arc's point at its δ (δ's first crossing lies in this segment
+// and the root within predictor_trust of the interpolant there: δ is
+// monotone along the arc, so that point is unique) and solving at that δ
+// gives an admissible turn of speed V*; empty otherwise. `inverse` (11 × 11)
+// and `augmented_inverse` in and out.
+std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, const PrincipalArc& arc,
+                                                   std::size_t segment, double speed_mps, const PointOptions& options,
+                                                   Jacobian& inverse, ArcMatrix& augmented_inverse,
+                                                   const ArcVector* predicted, int& evaluations) {
+    const ArcNode& a = arc.node(segment);
+    const ArcNode& b = arc.node(segment + 1);
+    ArcVector start;
+    if (predicted != nullptr && predicted->allFinite()) {
+        start = *predicted;
+    } else {
+        const double theta = (speed_mps - a.speed_mps) / (b.speed_mps - a.speed_mps);
+        start = arc.between(segment, theta);
+        start.head<equilibrium::kSize>() = arc.unknowns(start);
+    }
+    const SpeedNewtonResult s =
+        solve_speed_newton(v, arc.roll_rad(), speed_mps, start, a.pitch_rad, options.arc, augmented_inverse);
+    evaluations += s.residual_evaluations;
+    if (!s.converged) {
+        augmented_inverse.setConstant(kNaN);
+        return std::nullopt;
+    }
+    const double steer = s.z[equilibrium::kSize];
+    const State x = s.z.head<equilibrium::kSize>();
+    const auto crossing = arc.first_crossing(steer);
+    if (!crossing || crossing->first != segment ||
+        arc.distance(x, arc.unknowns(arc.between(crossing->first, crossing->second))) >= options.arc.predictor_trust) {
+        augmented_inverse.setConstant(kNaN);
+        return std::nullopt;
+    }
+    if (!inverse.allFinite()) inverse = (crossing->second > 0.5 ? b : a).inverse_jacobian;
+    Jacobian tried = inverse;
+    PointResult p = solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
+    evaluations += p.residual_evaluations;
+    p.residual_evaluations = 0;
+    if (p.status != PointStatus::solved || !(std::abs(p.speed_mps / speed_mps - 1.0) < kSpeedTolerance_rel)) {
+        augmented_inverse.setConstant(kNaN);
+        return std::nullopt;
+    }
+    inverse = tried;
+    return p;
 }
 
 }  // namespace
@@ -74,8 +126,11 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
 }
 
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
-                               const PointOptions& options, Jacobian* carried) {
+                               const PointOptions& options, Jacobian* carried, ArcMatrix* carried_augmented,
+                               const ArcVector* predicted) {
     int evaluations = arc.cover_speed(speed_mps);
+    ArcMatrix augmented_inverse = carried_augmented != nullptr ? *carried_augmented : ArcMatrix::Constant(kNaN);
+    if (carried_augmented != nullptr) carried_augmented->setConstant(kNaN);  // until a Newton root is kept
     auto unsolved = [&](Outcome why) {
         if (carried != nullptr) carried->setConstant(kNaN);
         PointResult p = unsolved_point(v, arc.roll_rad(), kNaN, why.status, why.reason);
@@ -116,6 +171,13 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
             return unsolved({PointStatus::no_steady_turn, NoTurnReason::speed_above_arc_maximum});
         }
         return unsolved(end_outcome(arc.high_speed_end()));
+    }
+    if (options.speed_newton) {
+        if (const std::optional<PointResult> p = speed_newton_on_segment(
+                v, arc, segment, speed_mps, options, inverse, augmented_inverse, predicted, evaluations)) {
+            if (carried_augmented != nullptr) *carried_augmented = augmented_inverse;
+            return finish(*p);
+        }
     }
     // Illinois regula falsi on θ: f(θ) = V(θ) − V*, f(0) < 0 ≤ f(1). The
     // trials skip the relative-equilibrium check; the accepted point gets

@@ -11,23 +11,25 @@ namespace steadyturn::solver {
 namespace {
 
 // Lagrange's polynomial through the run of up to `points` solved points just
-// before j (MapOptions::extrapolation_points), evaluated at steer j: a start
-// O(hⁿ) from the root, closer than the arc's interpolant. False when the
-// point before j is not solved.
-bool predict(const MapGrid& grid, std::size_t j, const PointResult* row, int points, equilibrium::State& start) {
+// before j (MapOptions::extrapolation_points), evaluated at the grid's
+// value j (`axis`: its steers or speeds): a start O(hⁿ) from the root,
+// closer than the arc's interpolant. `value_of(point)` is what is
+// extrapolated. False when the point before j is not solved.
+template <class Vector, class ValueOf>
+bool predict(const std::vector<double>& axis, std::size_t j, const PointResult* row, int points, Vector& start,
+             ValueOf&& value_of) {
     std::vector<std::size_t> nodes;
     for (std::size_t k = j; k-- > 0 && static_cast<int>(nodes.size()) < points && row[k].status == PointStatus::solved;) {
         nodes.push_back(k);
     }
     if (nodes.empty()) return false;
-    const double* steer = grid.steer_rad.data();
     start.setZero();
     for (const std::size_t k : nodes) {
         double weight = 1.0;
         for (const std::size_t m : nodes) {
-            if (m != k) weight *= (steer[j] - steer[m]) / (steer[k] - steer[m]);
+            if (m != k) weight *= (axis[j] - axis[m]) / (axis[k] - axis[m]);
         }
-        start += weight * row[k].solution;
+        start += weight * value_of(row[k]);
     }
     return true;
 }
@@ -55,12 +57,26 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
     }
     PrincipalArc arc(v, roll, options.point.arc);
     equilibrium::State predicted;
+    // Speed rows: the speed Newton's (x, δ) start and its inverse Jacobian.
+    ArcVector predicted_turn;
+    ArcMatrix augmented_inverse = ArcMatrix::Constant(kNaN);
+    ArcMatrix* carried_augmented = options.reuse_jacobian ? &augmented_inverse : nullptr;
+    const auto solution = [](const PointResult& p) { return p.solution; };
+    const auto turn = [](const PointResult& p) {
+        ArcVector z;
+        z << p.solution, p.steer_rad;
+        return z;
+    };
     for (std::size_t j = 0; j < grid.columns(); ++j) {
         if (grid.axis == MapAxis::speed) {
-            row[j] = solve_speed_on_arc(v, arc, grid.speed_mps[j], options.point, carried);
+            const bool has_prediction =
+                predict(grid.speed_mps, j, row, options.extrapolation_points, predicted_turn, turn);
+            row[j] = solve_speed_on_arc(v, arc, grid.speed_mps[j], options.point, carried, carried_augmented,
+                                        has_prediction ? &predicted_turn : nullptr);
             continue;
         }
-        const bool has_prediction = predict(grid, j, row, options.extrapolation_points, predicted);
+        const bool has_prediction =
+            predict(grid.steer_rad, j, row, options.extrapolation_points, predicted, solution);
         row[j] = solve_steer_on_arc(v, arc, grid.steer_rad[j], options.point, carried,
                                     has_prediction ? &predicted : nullptr);
     }

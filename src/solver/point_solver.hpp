@@ -31,6 +31,11 @@ struct PointOptions {
     // off only for the trial solves of a search whose accepted point then
     // gets it (solver/arc_point.cpp: a speed point's regula falsi).
     bool relative_equilibrium_check = true;
+    // Speed points (roll × speed maps, trim): first by Newton on (x, δ) with
+    // the speed equation (solver/speed_newton.hpp), the regula falsi of
+    // solves at fixed δ only where that root is not kept; false: the regula
+    // falsi alone (the reference route the tests compare it with).
+    bool speed_newton = true;
 };
 
 // Without `warm_start`: the principal arc's first crossing of `steer_rad`

@@ -7,6 +7,7 @@
 #include "equilibrium/tyre_law_derivatives.hpp"
 
 #include "equilibrium/dynamics.hpp"
+#include "equilibrium/turn_centre.hpp"
 #include "solver/point_steps.hpp"
 
 namespace steadyturn::solver {
@@ -29,9 +30,10 @@ constexpr int kFoldSamples = 32;
 
 // Rear contact speed V = |Ω| R of a root (MODEL.md §4).
 double rear_speed_mps(const vehicle::Configuration& c, const State& x, const equilibrium::Dynamics<double>& d) {
-    Eigen::Vector3d to_rear = c.rear.contact_m - d.turn_centre_m;
-    to_rear.z() = 0.0;
-    return std::sqrt(std::max(x[equilibrium::kOmegaSquared], 0.0)) * to_rear.norm();
+    equilibrium::TurnCentre<double> centre;
+    centre.exists = true;
+    centre.centre_m = d.turn_centre_m;
+    return equilibrium::rear_contact_speed(c, x[equilibrium::kOmegaSquared], centre);
 }
 
 }  // namespace

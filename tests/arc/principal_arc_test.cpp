@@ -258,3 +258,64 @@ TEST(PrincipalArc, RollSpeedMapIsGivenBackByPoint) {
 
 }  // namespace
 }  // namespace steadyturn
+
+namespace steadyturn {
+namespace {
+
+// A speed point is first solved by Newton on (x, δ) with the speed equation
+// (solver/speed_newton.hpp) and kept only when its root is the arc's point
+// at its δ; the regula falsi of solves at fixed δ is the route it replaces.
+// Both give the same turn at every point of roll × speed rows crossing the
+// countersteer region, the speed maximum at 56° (above it:
+// speed_above_arc_maximum) and a left-hand roll: the same status and reason
+// and numbers within 1e-9 (each meets |V/V* − 1| < 1e-12, so the two differ
+// by ~1e-12; 1e-9 is the cross-command tolerance). 4 rows × 33 speeds, each
+// route once as a map (Lagrange starts, carried Jacobians) and the Newton
+// route once more point by point (interpolant starts).
+TEST(PrincipalArc, SpeedNewtonGivesTheRegulaFalsiTurn) {
+    const vehicle::Vehicle v = default_bike();
+    MapGrid grid;
+    grid.axis = solver::MapAxis::speed;
+    grid.roll_rad = {deg(10.0), deg(35.0), deg(56.0), deg(-45.0)};
+    for (double kmh = 10.0; kmh <= 330.0 + 1e-9; kmh += 10.0) grid.speed_mps.push_back(kmh / 3.6);
+    solver::MapOptions newton, regula_falsi;
+    regula_falsi.point.speed_newton = false;
+    const auto a = solver::solve_map(v, grid, newton);
+    const auto b = solver::solve_map(v, grid, regula_falsi);
+    const auto scale = test::zero_scales(b);
+    int solved = 0, above_maximum = 0;
+    // Effort of the point solves alone, on arcs traced beforehand.
+    int newton_evaluations = 0, regula_falsi_evaluations = 0;
+    solver::PointOptions regula_falsi_point;
+    regula_falsi_point.speed_newton = false;
+    for (std::size_t i = 0; i < grid.roll_rad.size(); ++i) {
+        solver::PrincipalArc arc(v, grid.roll_rad[i]);
+        arc.cover_speed(grid.speed_mps.front());
+        arc.cover_speed(grid.speed_mps.back());
+        for (std::size_t j = 0; j < grid.speed_mps.size(); ++j) {
+            const PointResult& p = a[grid.index(i, j)];
+            const PointResult& q = b[grid.index(i, j)];
+            const PointResult alone = solver::solve_speed_on_arc(v, arc, grid.speed_mps[j], {});
+            newton_evaluations += alone.residual_evaluations;
+            regula_falsi_evaluations +=
+                solver::solve_speed_on_arc(v, arc, grid.speed_mps[j], regula_falsi_point).residual_evaluations;
+            const std::string where = std::to_string(grid.roll_rad[i]) + " rad, " + std::to_string(grid.speed_mps[j]);
+            expect_same_status(p, q, where);
+            expect_same_status(alone, q, where);
+            above_maximum += q.reason == NoTurnReason::speed_above_arc_maximum;
+            if (q.status != PointStatus::solved) continue;
+            ++solved;
+            EXPECT_NEAR(p.speed_mps / grid.speed_mps[j] - 1.0, 0.0, 1e-12) << where;
+            test::expect_same_point(p, q, 1e-9, scale);
+            test::expect_same_point(alone, q, 1e-9, scale);
+        }
+    }
+    EXPECT_GT(solved, 100);
+    EXPECT_GT(above_maximum, 0);
+    // The Newton route is the one taken (the regula falsi needs ~6 solves a
+    // point): an upper bound on its effort, half the other's.
+    EXPECT_LT(2 * newton_evaluations, regula_falsi_evaluations);
+}
+
+}  // namespace
+}  // namespace steadyturn
