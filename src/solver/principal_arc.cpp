@@ -164,6 +164,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     bool& stopped = along ? stopped_high_ : stopped_low_;
     if (stopped || (options_.stop_at_ends && end.reached)) return false;
     double& h = along ? step_down_ : step_up_;
+    const ArcOptions::CorrectorControl& control = along ? options_.towards_high_speed : options_.towards_low_speed;
     const ArcNode& from = along ? down_.back() : (up_.empty() ? down_.front() : up_.back());
     auto give_up = [&] {
         stopped = true;
@@ -192,7 +193,11 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         bool converged = false;
         int iterations = 0, refreshes = 0;
         double previous_norm = std::numeric_limits<double>::infinity();
+        // The chord matrix's inverse, with Broyden's update after each step
+        // (as quasi_newton_solve's), from the node's A⁻¹.
         ArcMatrix inverse = from.augmented_inverse;
+        ArcVector F_last, step_last;
+        bool broyden = false;  // F_last and step_last hold the last chord step
         for (;; ++iterations) {
             if (sense_steer(y[kSteer]) > options_.max_steer_rad) break;
             c = configuration(y[kSteer], from.pitch_rad);
@@ -206,7 +211,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
                 break;
             }
             if (iterations >= options_.corrector_iterations) break;
-            if (iterations > 0 && norm > options_.corrector_contraction * previous_norm) {
+            if (iterations > 0 && norm > control.contraction * previous_norm) {
                 // The chord matrix no longer contracts well: linearise here
                 // (a Newton step), at most `corrector_refreshes` times.
                 if (refreshes >= options_.corrector_refreshes || norm > previous_norm) break;
@@ -215,12 +220,25 @@ bool PrincipalArc::step(int direction, int& evaluations) {
                 A->bottomRows<1>() = from.tangent.transpose();
                 inverse = A->inverse();
                 ++refreshes;
+                broyden = false;
             }
             previous_norm = norm;
             ArcVector F;
             F.head<kSize>() = r;
             F[kSteer] = from.tangent.dot(y - y_predicted);
-            y -= inverse * F;
+            if (control.broyden && broyden) {
+                // Broyden's ("good") update so that the matrix agrees with
+                // the last step, A s = ΔF: H ← H + (s − H ΔF) sᵀH / (sᵀ H ΔF).
+                const ArcVector h_dF = inverse * (F - F_last);
+                const double denominator = step_last.dot(h_dF);
+                if (std::abs(denominator) > 0.0) {
+                    inverse += ((step_last - h_dF) / denominator) * (step_last.transpose() * inverse);
+                }
+            }
+            step_last = -(inverse * F);
+            y += step_last;
+            F_last = F;
+            broyden = true;
         }
         // The corrector must stay near its predictor: farther than h it may
         // have left the branch.
@@ -229,7 +247,9 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             if (h < options_.min_step) return give_up();
             continue;
         }
-        if (iterations <= 3 && refreshes == 0) h = std::min(h * options_.step_growth, options_.max_step);
+        if (iterations <= control.growth_iterations && refreshes == 0) {
+            h = std::min(h * options_.step_growth, options_.max_step);
+        }
 
         ArcNode n;
         n.y = y;

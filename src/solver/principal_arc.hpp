@@ -63,12 +63,35 @@ struct ArcOptions {
     double first_step = 0.01;
     double max_step = 0.05;
     double min_step = 1e-7;
-    double step_growth = 1.5;  // after a corrector that took at most 2 iterations
+    // How the corrector iterates and the step grows, on each side of the
+    // seed. The step grows by `step_growth` after a corrector that converged
+    // in at most `growth_iterations` chord steps without re-linearising;
+    // a chord step that shrinks ‖r‖ less than `contraction` times makes the
+    // corrector re-linearise (below); `broyden`: each chord step updates the
+    // chord matrix's inverse by Broyden's formula.
+    //  - Towards higher speed (the arc order): Broyden, 0.3, 4. The steps
+    //    grow to where the Hermite interpolant's error at mid-segment is
+    //    1e-6–7e-5 of the scaled unknowns on the default bike at 5–57° (plain
+    //    chord steps, 0.1 and 3: 1e-6–1e-4, with one and a half times the
+    //    residual evaluations).
+    //  - Towards lower speed: plain chord steps, 0.1 and 3. There the arc's
+    //    walking-pace end and a tyre's saturation can lie within 0.02° of
+    //    steer (−50° roll: the speed minimum at 17.87 km/h, δ = −23.95°, the
+    //    front tyre saturated at −23.97°), and which one the trace meets first
+    //    depends on where its nodes fall; these nodes are the ones every
+    //    reported reason on that side was decided with.
+    struct CorrectorControl {
+        bool broyden;
+        double contraction;
+        int growth_iterations;
+    };
+    CorrectorControl towards_high_speed{true, 0.3, 4};
+    CorrectorControl towards_low_speed{false, 0.1, 3};
+    double step_growth = 1.5;
     double step_shrink = 0.5;  // after a failed corrector
-    // A corrector converges in this many chord iterations, each shrinking
-    // ‖r‖ at least by `corrector_contraction`, or the step is halved.
+    // A corrector converges in this many chord iterations, or it
+    // re-linearises (below) or the step is halved.
     int corrector_iterations = 8;
-    double corrector_contraction = 0.1;
     // When a chord step contracts less, the corrector linearises where it is
     // (∂r/∂x and ∂r/∂δ afresh: a Newton step) up to this many times, which
     // lets the step stay long where the arc bends (near straight running the
