@@ -15,6 +15,7 @@ using equilibrium::kSize;
 using equilibrium::State;
 
 constexpr int kSteer = kSize;  // δ's place in z
+constexpr double kChordContraction = 0.3;
 
 // V and its derivatives in (Ω², λ_r, λ_f), the unknowns it depends on.
 using SpeedDual = Eigen::AutoDiffScalar<Eigen::Vector3d>;
@@ -73,7 +74,12 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
         F[kSteer] = speed.value() / speed_mps - 1.0;
     };
     out.z = start;
-    const NewtonSummary s = quasi_newton_solve<kArcSize>(evaluate, out.z, options.newton, inverse);
+    // A linearisation here costs about ten residuals (11 dual directions, a
+    // second configuration for the δ difference): chord steps are kept while
+    // each shrinks ‖F‖ threefold.
+    QuasiNewtonOptions newton = options.newton;
+    newton.chord_contraction = kChordContraction;
+    const NewtonSummary s = quasi_newton_solve<kArcSize>(evaluate, out.z, newton, inverse);
     out.converged = s.status == NewtonStatus::converged;
     out.residual_evaluations = s.residual_evaluations + linearisations;
     return out;
