@@ -1,6 +1,7 @@
 #include "solver/map_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 #include <vector>
 
@@ -67,10 +68,17 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
         z << p.solution, p.steer_rad;
         return z;
     };
+    // Speed rows extrapolate in ln V: Ω² falls like 1/V² and the drive force
+    // grows like V², whose n-th derivatives in ln V are 2ⁿ times the function
+    // while in V they grow like (n+1)!/Vⁿ; at 50 km/h and steps of 1.15 km/h
+    // the start is 1e-8 from the root instead of 1e-6.
+    std::vector<double> log_speed(grid.speed_mps.size());
+    std::transform(grid.speed_mps.begin(), grid.speed_mps.end(), log_speed.begin(),
+                   [](double speed) { return std::log(speed); });
     for (std::size_t j = 0; j < grid.columns(); ++j) {
         if (grid.axis == MapAxis::speed) {
             const bool has_prediction =
-                predict(grid.speed_mps, j, row, options.extrapolation_points, predicted_turn, turn);
+                predict(log_speed, j, row, options.extrapolation_points, predicted_turn, turn);
             row[j] = solve_speed_on_arc(v, arc, grid.speed_mps[j], options.point, carried, carried_augmented,
                                         has_prediction ? &predicted_turn : nullptr);
             continue;
