@@ -113,8 +113,8 @@ void write_output(const std::string& path, const std::function<void(std::ostream
     }
     check_output_path(path);
     const std::optional<struct stat> previous = existing(path);
-    const std::string temporary = create_temporary_beside(path);
-    const TemporaryFileGuard guard(temporary);
+    const TemporaryFileGuard guard([&] { return create_temporary_beside(path); });
+    const std::string& temporary = guard.path();
     try {
         // A replaced file keeps its permissions (the new one has the umask's).
         if (previous && ::chmod(temporary.c_str(), previous->st_mode & kPermissionBits) != 0) {

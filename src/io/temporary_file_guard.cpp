@@ -50,10 +50,31 @@ void install_handlers() {
     }
 }
 
+// kSignals blocked in this thread for its lifetime (the commands create
+// their output before starting any worker thread).
+class SignalsHeld {
+public:
+    SignalsHeld() {
+        sigset_t held;
+        sigemptyset(&held);
+        for (const int signal_number : kSignals) sigaddset(&held, signal_number);
+        ::pthread_sigmask(SIG_BLOCK, &held, &previous_);
+    }
+    ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+    sigset_t previous_;
+};
+
 }  // namespace
 
-TemporaryFileGuard::TemporaryFileGuard(const std::string& path) {
+TemporaryFileGuard::TemporaryFileGuard(const std::function<std::string()>& create) {
+    const SignalsHeld held;
     std::call_once(g_handlers_installed, install_handlers);
+    path_ = create();
+    const std::string& path = path_;
     if (path.size() >= PATH_MAX) return;
     for (int k = 0; k < kSlots; ++k) {
         bool expected = false;

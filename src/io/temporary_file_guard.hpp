@@ -9,22 +9,30 @@
 // says which signal ended the run. A signal ignored when the program
 // started (e.g. SIGINT of a background job) stays ignored.
 
+#include <functional>
 #include <string>
 
 namespace steadyturn::io {
 
 class TemporaryFileGuard {
 public:
-    // Registers `path` for removal on a signal (the first guard installs the
-    // handlers). With every slot taken the file is simply not registered.
-    explicit TemporaryFileGuard(const std::string& path);
+    // Creates the file with `create` (which returns its path) and registers
+    // it for removal on a signal (the first guard installs the handlers),
+    // with the signals held in between: one that arrived after the file
+    // exists but before it is registered would leave it behind, so it waits
+    // and is handled, file removed, once the guard is armed. With every slot
+    // taken the file is simply not registered.
+    explicit TemporaryFileGuard(const std::function<std::string()>& create);
     // Unregisters: the owner has renamed or removed the file itself.
     ~TemporaryFileGuard();
     TemporaryFileGuard(const TemporaryFileGuard&) = delete;
     TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
 
+    const std::string& path() const { return path_; }
+
 private:
     int slot_ = -1;
+    std::string path_;
 };
 
 }  // namespace steadyturn::io
