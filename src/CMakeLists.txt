@@ -13,6 +13,18 @@ target_link_libraries(steadyturn_model PUBLIC Eigen3::Eigen)
 target_precompile_headers(steadyturn_model PRIVATE ${STEADYTURN_EIGEN_HEADERS})
 # solver/fit.cpp: derivative-free least squares (no I/O).
 target_link_libraries(steadyturn_model PRIVATE NLopt::nlopt)
+# Unity files (docs/build-time.md): the light sources compile in batches,
+# parsing the headers they share once; each AutoDiff-heavy one (5–100 s of
+# CPU) compiles alone, so that -j2 keeps both cores busy. Names in
+# anonymous namespaces must differ between the files of a library (a clash
+# is a "redefinition" error naming both).
+set(STEADYTURN_HEAVY_MODEL_SOURCES
+  dynamics/state_derivative.cpp dynamics/modes.cpp dynamics/unknowns_jacobian.cpp
+  dynamics/relative_equilibrium.cpp equilibrium/tyre_law_derivatives.cpp equilibrium/residual.cpp
+  solver/principal_arc.cpp solver/derived_channels.cpp solver/fit.cpp solver/trim.cpp
+  solver/point_steps.cpp solver/fixed_point.cpp solver/point_solver.cpp)
+set_source_files_properties(${STEADYTURN_HEAVY_MODEL_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(steadyturn_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 # Input and output: YAML parameter files, CSV, formatting. Depends on the core.
 file(GLOB STEADYTURN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
@@ -20,6 +32,9 @@ add_library(steadyturn_io STATIC ${STEADYTURN_IO_SOURCES})
 target_link_libraries(steadyturn_io PUBLIC steadyturn_model yaml-cpp)
 target_compile_definitions(steadyturn_io PUBLIC STEADYTURN_VERSION="${PROJECT_VERSION}")
 target_precompile_headers(steadyturn_io PRIVATE ${STEADYTURN_EIGEN_HEADERS} <yaml-cpp/yaml.h>)
+# io's 40 sources are light (1–7 s each, a third of it loading headers):
+# four unity files of ten.
+set_target_properties(steadyturn_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
 
 # Command line: a thin layer of subcommands over the two libraries.
 file(GLOB STEADYTURN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

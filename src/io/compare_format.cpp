@@ -19,12 +19,10 @@ struct CompareColumn {
     std::function<std::string(const SegmentComparison&, std::size_t index, int digits)> text;
 };
 
-std::string number(double x, int digits) { return std::isfinite(x) ? format_significant(x, digits) : std::string{}; }
-
 // A column of a number, from the comparison.
 CompareColumn numeric(std::string_view name, bool in_table, std::function<double(const SegmentComparison&)> value) {
     return {name, in_table,
-            [value](const SegmentComparison& c, std::size_t, int digits) { return number(value(c), digits); }};
+            [value](const SegmentComparison& c, std::size_t, int digits) { return finite_or_empty(value(c), digits); }};
 }
 
 // Of the predicted point, NaN unless trimmed.

@@ -1,4 +1,5 @@
 #include "io/csv_rows.hpp"
+#include "io/plain_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -12,12 +13,6 @@ namespace steadyturn::io {
 namespace {
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
 
 bool is_missing_word(std::string_view cell) {
     std::string t(cell);
@@ -33,7 +28,7 @@ CsvLines split_lines(std::string_view content) {
     std::size_t start = 0;
     while (start < content.size()) {
         const std::size_t end = std::min(content.find('\n', start), content.size());
-        out.text.push_back(trim(content.substr(start, end - start)));
+        out.text.push_back(trim_blanks(content.substr(start, end - start)));
         start = end + 1;
     }
     return out;
@@ -65,12 +60,12 @@ std::vector<std::string> split_row(std::string_view line, char separator, const 
             } else {
                 cell += c;
             }
-        } else if (c == '"' && trim(cell).empty()) {
+        } else if (c == '"' && trim_blanks(cell).empty()) {
             quoted = true;
             was_quoted = true;
             cell.clear();
         } else if (c == separator) {
-            cells.push_back(was_quoted ? cell : std::string(trim(cell)));
+            cells.push_back(was_quoted ? cell : std::string(trim_blanks(cell)));
             cell.clear();
             was_quoted = false;
         } else {
@@ -78,7 +73,7 @@ std::vector<std::string> split_row(std::string_view line, char separator, const 
         }
     }
     if (quoted) throw InputError(file + ":" + std::to_string(line_number) + ": unterminated quoted cell");
-    cells.push_back(was_quoted ? cell : std::string(trim(cell)));
+    cells.push_back(was_quoted ? cell : std::string(trim_blanks(cell)));
     return cells;
 }
 
@@ -88,7 +83,7 @@ bool blank_line(std::string_view line, char separator) {
 }
 
 std::optional<double> cell_number(std::string_view cell, char separator) {
-    cell = trim(cell);
+    cell = trim_blanks(cell);
     if (is_missing_word(cell)) return std::numeric_limits<double>::quiet_NaN();
     std::string text(cell);
     if (separator == ';') std::replace(text.begin(), text.end(), ',', '.');

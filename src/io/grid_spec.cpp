@@ -1,4 +1,5 @@
 #include "io/grid_spec.hpp"
+#include "io/plain_text.hpp"
 
 #include <cmath>
 #include <string>
@@ -11,19 +12,12 @@ namespace steadyturn::io {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-    const auto first = s.find_first_not_of(" \t");
-    if (first == std::string_view::npos) return {};
-    const auto last = s.find_last_not_of(" \t");
-    return s.substr(first, last - first + 1);
-}
-
 std::vector<std::string_view> split(std::string_view text, char separator) {
     std::vector<std::string_view> parts;
     std::size_t start = 0;
     while (true) {
         const std::size_t end = text.find(separator, start);
-        parts.push_back(trim(text.substr(start, end == std::string_view::npos ? end : end - start)));
+        parts.push_back(trim_blanks(text.substr(start, end == std::string_view::npos ? end : end - start)));
         if (end == std::string_view::npos) return parts;
         start = end + 1;
     }
@@ -96,7 +90,7 @@ std::vector<double> parse_quantity_grid(std::string_view text, std::string_view 
     // The unit: everything after the last digit or point.
     const std::size_t last_digit = text.find_last_of("0123456789.");
     const std::string_view unit_name =
-        last_digit == std::string_view::npos ? std::string_view{} : trim(text.substr(last_digit + 1));
+        last_digit == std::string_view::npos ? std::string_view{} : trim_blanks(text.substr(last_digit + 1));
     const std::optional<Unit> unit = find_unit(unit_name);
     if (!unit || unit->dimension != expected) {
         throw grid_error(option, text,

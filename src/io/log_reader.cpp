@@ -1,4 +1,5 @@
 #include "io/log_reader.hpp"
+#include "io/plain_text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -70,18 +71,6 @@ constexpr double kMaxLoggedSpeed_mps = 500.0;
 constexpr std::string_view kAimMarkerKey = "Format";
 constexpr std::string_view kAimMarkerValue = "aim csv file";  // compared ignoring case
 
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-}
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
-
 const ChannelInfo* channel_named(std::string_view key) {
     for (const ChannelInfo& c : kChannels) {
         if (c.key == key) return &c;
@@ -102,7 +91,7 @@ std::vector<std::string_view> split_list(std::string_view text) {
     std::size_t start = 0;
     while (start <= text.size()) {
         const std::size_t comma = std::min(text.find(',', start), text.size());
-        out.push_back(trim(text.substr(start, comma - start)));
+        out.push_back(trim_blanks(text.substr(start, comma - start)));
         start = comma + 1;
     }
     return out;
@@ -111,11 +100,11 @@ std::vector<std::string_view> split_list(std::string_view text) {
 // "key=value,key=value" of --columns and --units.
 std::map<std::string, std::string> parse_pairs(std::string_view text, std::string_view option) {
     std::map<std::string, std::string> out;
-    if (trim(text).empty()) return out;
+    if (trim_blanks(text).empty()) return out;
     for (const std::string_view item : split_list(text)) {
         const std::size_t eq = item.find('=');
-        const std::string key(trim(item.substr(0, eq)));
-        if (eq == std::string_view::npos || key.empty() || trim(item.substr(eq + 1)).empty()) {
+        const std::string key(trim_blanks(item.substr(0, eq)));
+        if (eq == std::string_view::npos || key.empty() || trim_blanks(item.substr(eq + 1)).empty()) {
             throw InputError(std::string(option) + " '" + std::string(text) + "': expected key=value pairs, got '" +
                              std::string(item) + "'");
         }
@@ -123,15 +112,13 @@ std::map<std::string, std::string> parse_pairs(std::string_view text, std::strin
             throw InputError(std::string(option) + " '" + std::string(text) + "': unknown channel '" + key +
                              "' (expected " + channel_keys() + ")");
         }
-        out[key] = std::string(trim(item.substr(eq + 1)));
+        out[key] = std::string(trim_blanks(item.substr(eq + 1)));
     }
     return out;
 }
 
-std::string location(const std::string& file, std::size_t line) { return file + ":" + std::to_string(line) + ": "; }
-
 bool is_aim_marker(const std::vector<std::string>& cells) {
-    return cells.size() >= 2 && cells[0] == kAimMarkerKey && lower(cells[1]).find(kAimMarkerValue) != std::string::npos;
+    return cells.size() >= 2 && cells[0] == kAimMarkerKey && lowercase(cells[1]).find(kAimMarkerValue) != std::string::npos;
 }
 
 std::string column_list(const std::vector<std::string>& header) {
@@ -147,7 +134,7 @@ std::optional<std::size_t> find_column(const std::vector<std::string>& header, s
     }
     std::optional<std::size_t> found;
     for (std::size_t k = 0; k < header.size(); ++k) {
-        if (lower(header[k]) == lower(name)) {
+        if (lowercase(header[k]) == lowercase(name)) {
             if (found) return std::nullopt;  // ambiguous
             found = k;
         }
@@ -180,7 +167,7 @@ std::string column_label(const std::vector<std::string>& header, std::size_t k) 
 bool is_units_row(const std::vector<std::string>& cells, char separator) {
     bool any_known = false;
     for (const std::string& c : cells) {
-        const std::string_view t = trim(c);
+        const std::string_view t = trim_blanks(c);
         if (t.empty()) continue;
         const std::optional<double> x = cell_number(t, separator);
         if (x && !std::isnan(*x)) return false;
@@ -202,11 +189,11 @@ Unit channel_unit(const ChannelInfo& c, const LogOptions& options, const std::ve
                   const std::vector<std::string>& header, const std::string& file, std::size_t units_line) {
     const auto given = options.units.find(std::string(c.key));
     if (given != options.units.end()) return *find_unit(given->second);  // checked when parsed
-    if (units_row != nullptr && column < units_row->size() && !trim((*units_row)[column]).empty()) {
-        const std::string written(trim((*units_row)[column]));
+    if (units_row != nullptr && column < units_row->size() && !trim_blanks((*units_row)[column]).empty()) {
+        const std::string written(trim_blanks((*units_row)[column]));
         const std::optional<Unit> u = find_unit(written);
         if (!u || u->dimension != c.dimension) {
-            throw InputError(location(file, units_line) + column_label(header, column) + ": unit '" + written +
+            throw InputError(file_line(file, units_line) + column_label(header, column) + ": unit '" + written +
                              "' is not a " + std::string(dimension_name(c.dimension)) + " unit (" +
                              unit_names(c.dimension) + "): give --units " + std::string(c.key) + "=UNIT");
         }
@@ -244,7 +231,7 @@ LogOptions parse_log_options(std::string_view format, std::string_view columns, 
         throw InputError("--rate: expected a sample rate in Hz > 0, got " + format_number(rate_hz));
     }
     out.rate_hz = rate_hz;
-    if (!trim(flip).empty()) {
+    if (!trim_blanks(flip).empty()) {
         for (const std::string_view key : split_list(flip)) {
             const ChannelInfo* c = channel_named(key);
             if (c == nullptr || !c->signed_channel) {
@@ -264,12 +251,12 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
     auto blank = [&](std::size_t i, char separator) { return blank_line(lines.text[i], separator); };
     while (k < lines.text.size() && blank(k, ',')) ++k;
     if (k == lines.text.size()) {
-        throw InputError(location(path, 1) + "empty file (expected a header row of column names)");
+        throw InputError(file_line(path, 1) + "empty file (expected a header row of column names)");
     }
     LogRead out;
     const bool aim_marker = is_aim_marker(split_row(lines.text[k], ',', path, k + 1));
     if (options.format == LogFormat::aim && !aim_marker) {
-        throw InputError(location(path, k + 1) +
+        throw InputError(file_line(path, k + 1) +
                          "not an AiM CSV export (expected \"Format\",\"AiM CSV File\" on the first line)");
     }
     out.format = options.format == LogFormat::automatic ? (aim_marker ? LogFormat::aim : LogFormat::generic)
@@ -279,21 +266,21 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
         while (k < lines.text.size() && !blank(k, ',')) ++k;
         while (k < lines.text.size() && blank(k, ',')) ++k;
         if (k == lines.text.size()) {
-            throw InputError(location(path, lines.text.size()) +
+            throw InputError(file_line(path, lines.text.size()) +
                              "AiM CSV: no header row after the metadata and its blank line");
         }
     } else {
         // Comment lines ('#') may precede the header.
         while (k < lines.text.size() && (blank(k, ',') || lines.text[k].front() == '#')) ++k;
         if (k == lines.text.size()) {
-            throw InputError(location(path, 1) + "empty file (expected a header row of column names)");
+            throw InputError(file_line(path, 1) + "empty file (expected a header row of column names)");
         }
     }
     const char sep = detect_separator(lines.text[k]);
     out.separator = sep;
     const std::size_t header_line = k + 1;
     std::vector<std::string> header = split_row(lines.text[k++], sep, path, header_line);
-    while (!header.empty() && trim(header.back()).empty()) header.pop_back();  // RS3's padding
+    while (!header.empty() && trim_blanks(header.back()).empty()) header.pop_back();  // RS3's padding
     while (k < lines.text.size() && blank(k, sep)) ++k;
     std::optional<std::vector<std::string>> units_row;
     const std::size_t units_line = k + 1;
@@ -323,7 +310,7 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
         }
         const bool from_rate = c.key == "time" && options.rate_hz > 0.0;
         if (from_rate && found) {
-            throw InputError(location(path, header_line) + "--rate " + format_number(options.rate_hz) +
+            throw InputError(file_line(path, header_line) + "--rate " + format_number(options.rate_hz) +
                              ", but the log has a time " + column_label(header, found->column) +
                              ": give one or the other");
         }
@@ -337,7 +324,7 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
             if (!required && !explicit_name) continue;
             std::string hint = "name it with --columns " + std::string(c.key) + "=NAME";
             if (c.key == "time") hint += ", or give the sample rate with --rate HZ";
-            throw InputError(location(path, header_line) + "no column '" + name + "' for " + std::string(c.key) +
+            throw InputError(file_line(path, header_line) + "no column '" + name + "' for " + std::string(c.key) +
                              " (columns: " + column_list(header) + "); " + hint);
         }
         const Unit unit = channel_unit(c, options, units_row ? &*units_row : nullptr, found->column,
@@ -358,9 +345,9 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
         const std::size_t line = k + 1;
         std::vector<std::string> cells = split_row(lines.text[k], sep, path, line);
         // Cells beyond the header must be empty (RS3 pads every row).
-        while (cells.size() > header.size() && trim(cells.back()).empty()) cells.pop_back();
+        while (cells.size() > header.size() && trim_blanks(cells.back()).empty()) cells.pop_back();
         if (cells.size() != header.size()) {
-            throw InputError(location(path, line) + "expected " + std::to_string(header.size()) +
+            throw InputError(file_line(path, line) + "expected " + std::to_string(header.size()) +
                              " cells as the header has, got " + std::to_string(cells.size()));
         }
         for (UsedChannel& u : used) {
@@ -373,7 +360,7 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
             // Empty and NaN cells are dropped below; an infinity is no reading.
             const std::optional<double> x = cell_number(cells[u.column], sep);
             if (!x || std::isinf(*x)) {
-                throw InputError(location(path, line) + column_label(header, u.column) + ": expected a number, got " +
+                throw InputError(file_line(path, line) + column_label(header, u.column) + ": expected a number, got " +
                                  in_quotes(cells[u.column]));
             }
             double value = *x * u.unit.si_per_unit;
@@ -387,18 +374,18 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
             }
             if (u.info->samples == &LogSamples::time_s) {
                 if (std::isnan(value)) {
-                    throw InputError(location(path, line) + column_label(header, u.column) +
+                    throw InputError(file_line(path, line) + column_label(header, u.column) +
                                      ": expected a time, got an empty cell");
                 }
                 if (!samples.empty() && value < samples.back()) {
-                    throw InputError(location(path, line) + column_label(header, u.column) + ": time " +
+                    throw InputError(file_line(path, line) + column_label(header, u.column) + ": time " +
                                      cells[u.column] + " goes backwards (the row before is at " +
                                      format_number(samples.back() / u.unit.si_per_unit) + ")");
                 }
             }
             if (u.info->samples == &LogSamples::speed_mps && !std::isnan(value) &&
                 !(value >= 0.0 && value <= kMaxLoggedSpeed_mps)) {
-                throw InputError(location(path, line) + column_label(header, u.column) + ": speed " +
+                throw InputError(file_line(path, line) + column_label(header, u.column) + ": speed " +
                                  in_quotes(cells[u.column]) + " is outside [0, " + format_number(kMaxLoggedSpeed_mps) +
                                  "] m/s (" + format_number(kMaxLoggedSpeed_mps * kKmhPerMps) + " km/h)");
             }
@@ -407,7 +394,7 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
         ++rows;
     }
     if (rows == 0) {
-        throw InputError(location(path, header_line) + "no data rows after the header");
+        throw InputError(file_line(path, header_line) + "no data rows after the header");
     }
     for (UsedChannel& u : used) {
         if (u.column != std::string::npos) {
@@ -420,7 +407,7 @@ LogRead read_log(const std::string& path, const LogOptions& options) {
     const bool has_x = !out.samples.x_m.empty(), has_y = !out.samples.y_m.empty();
     const bool has_lat = !out.samples.latitude_rad.empty(), has_lon = !out.samples.longitude_rad.empty();
     if (has_x != has_y || has_lat != has_lon) {
-        throw InputError(location(path, header_line) + "a ground track needs both " +
+        throw InputError(file_line(path, header_line) + "a ground track needs both " +
                          std::string(has_x != has_y ? "x and y" : "lat and lon") + " (columns: " +
                          column_list(header) + ")");
     }

@@ -17,7 +17,7 @@ struct SampleColumn {
     double scale;  // from SI to the column's unit
 };
 
-const SampleColumn kColumns[] = {
+const SampleColumn kSampleColumns[] = {
     {"time_s", &solver::LogSamples::time_s, 1.0},
     {"speed_kmh", &solver::LogSamples::speed_mps, kKmhPerMps},
     {"roll_deg", &solver::LogSamples::roll_rad, 1.0 / kRadPerDeg},
@@ -36,10 +36,10 @@ void write_log_samples(std::ostream& out, const solver::LogSamples& log,
     for (std::size_t s = 0; s < segments.size(); ++s) {
         for (std::size_t k = segments[s].segment.first; k <= segments[s].segment.last; ++k) segment_of[k] = s + 1;
     }
-    for (const SampleColumn& c : kColumns) out << c.name << ',';
+    for (const SampleColumn& c : kSampleColumns) out << c.name << ',';
     out << "segment\n";
     for (std::size_t k = 0; k < log.size(); ++k) {
-        for (const SampleColumn& c : kColumns) {
+        for (const SampleColumn& c : kSampleColumns) {
             const std::vector<double>& x = log.*(c.channel);
             if (!x.empty() && std::isfinite(x[k])) out << format_significant(x[k] * c.scale, kDigits);
             out << ',';

@@ -1,8 +1,10 @@
 #include "io/number_text.hpp"
+#include "io/plain_text.hpp"
 
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <limits>
 
 #include "io/significant_digits.hpp"
@@ -11,17 +13,9 @@ namespace steadyturn::io {
 
 namespace {
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& ch : out) {
-        ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    }
-    return out;
-}
-
 // YAML 1.2 core schema: [-+]?\.(inf|Inf|INF) and \.(nan|NaN|NAN).
 std::optional<double> yaml_special(std::string_view text) {
-    const std::string t = lower(text);
+    const std::string t = lowercase(text);
     constexpr double inf = std::numeric_limits<double>::infinity();
     if (t == ".inf" || t == "+.inf") return inf;
     if (t == "-.inf") return -inf;
@@ -72,6 +66,10 @@ void append_significant(std::string& out, double value, int digits) {
     // bytes of std::to_chars(general, digits), faster (io/significant_digits.hpp).
     std::array<char, 32> buffer;
     out.append(buffer.data(), to_chars_significant(buffer.data(), value, digits));
+}
+
+std::string finite_or_empty(double value, int digits) {
+    return std::isfinite(value) ? format_significant(value, digits) : std::string{};
 }
 
 }  // namespace steadyturn::io

@@ -28,6 +28,10 @@ inline constexpr int kMaxSignificantDigits = 17;
 // `value` rounded to `digits` significant digits, shortest form ("30", "12.3113415097918").
 std::string format_significant(double value, int digits);
 
+// format_significant for a finite value; "" (an empty cell, never "nan")
+// otherwise.
+std::string finite_or_empty(double value, int digits);
+
 // format_significant, or format_number for kShortestRoundTrip: for the
 // outputs whose default is the shortest exact form (tyre, fit).
 inline constexpr int kShortestRoundTrip = 0;

@@ -10,7 +10,6 @@ namespace steadyturn::io {
 namespace {
 
 using solver::PointResult;
-constexpr double kKmhPerMps = 3.6;
 
 constexpr auto T = ColumnKind::text;
 constexpr auto G = ColumnKind::geometric;
@@ -19,7 +18,7 @@ constexpr auto C = ColumnKind::counter;
 
 double nan_value(const PointResult&) { return solver::kNaN; }
 
-const std::array kColumns{
+const std::array kPointColumns{
     Column{"status", "solved | no_steady_turn | not_converged", T, nan_value},
     Column{"reason", "why there is no steady turn (MODEL.md §6)", T, nan_value},
     Column{"roll_deg", "roll angle φ, positive leaning right", G, [](const PointResult& p) { return rad_to_deg(p.roll_rad); }},
@@ -73,7 +72,7 @@ const std::array kColumns{
 
 }  // namespace
 
-std::span<const Column> point_columns() { return kColumns; }
+std::span<const Column> point_columns() { return kPointColumns; }
 
 void append_cell(std::string& out, const Column& column, const solver::PointResult& p, int digits) {
     switch (column.kind) {

@@ -46,8 +46,6 @@ std::vector<std::string> text_cells(const solver::FoundRoot& r, std::size_t inde
             std::string(solver::to_string(r.point.reason))};
 }
 
-std::string number_cell(double x, int digits) { return std::isfinite(x) ? format_significant(x, digits) : ""; }
-
 void write_csv(std::ostream& out, const solver::RootListing& l, int digits) {
     const char* separator = "";
     for (const char* name : kTextNames) {
@@ -62,7 +60,7 @@ void write_csv(std::ostream& out, const solver::RootListing& l, int digits) {
             out << separator << t;
             separator = ",";
         }
-        for (const RootColumn& c : kNumbers) out << ',' << number_cell(c.value(l.roots[i]), digits);
+        for (const RootColumn& c : kNumbers) out << ',' << finite_or_empty(c.value(l.roots[i]), digits);
         out << '\n';
     }
 }
@@ -91,7 +89,7 @@ void write_json(std::ostream& out, const solver::RootListing& l, int digits) {
             }
         }
         for (const RootColumn& c : kNumbers) {
-            const std::string cell = number_cell(c.value(l.roots[i]), digits);
+            const std::string cell = finite_or_empty(c.value(l.roots[i]), digits);
             out << ", \"" << c.name << "\": " << (cell.empty() ? "null" : cell);
         }
         out << '}';

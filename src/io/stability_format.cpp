@@ -13,14 +13,8 @@
 namespace steadyturn::io {
 namespace {
 
-// As the point's columns (io/point_columns.cpp): 15 significant digits.
-constexpr int kSignificantDigits = 15;
 // Table: fewer digits, for people.
 constexpr int kTableDigits = 6;
-
-std::string number(double x, int digits = kSignificantDigits) {
-    return std::isfinite(x) ? format_significant(x, digits) : "";
-}
 
 struct Cell {
     std::string_view name;
@@ -35,32 +29,32 @@ std::vector<Cell> point_cells(const solver::StabilityPoint& p, int digits) {
         {"status", p.status, true},
         {"reason", p.reason, true},
         {"control", std::string(dynamics::to_string(p.control)), true},
-        {"roll_deg", number(rad_to_deg(r.roll_rad), digits), false},
-        {"steer_deg", number(rad_to_deg(r.steer_rad), digits), false},
-        {"speed_mps", number(r.speed_mps, digits), false},
-        {"speed_kmh", number(r.speed_mps * kKmhPerMps, digits), false},
-        {"radius_m", number(r.radius_m, digits), false},
-        {"steer_torque_Nm", number(r.steer_torque_Nm, digits), false},
-        {"drive_torque_Nm", number(r.drive_torque_Nm, digits), false},
-        {"check_relative_equilibrium", number(p.check_relative_equilibrium, digits), false},
+        {"roll_deg", finite_or_empty(rad_to_deg(r.roll_rad), digits), false},
+        {"steer_deg", finite_or_empty(rad_to_deg(r.steer_rad), digits), false},
+        {"speed_mps", finite_or_empty(r.speed_mps, digits), false},
+        {"speed_kmh", finite_or_empty(r.speed_mps * kKmhPerMps, digits), false},
+        {"radius_m", finite_or_empty(r.radius_m, digits), false},
+        {"steer_torque_Nm", finite_or_empty(r.steer_torque_Nm, digits), false},
+        {"drive_torque_Nm", finite_or_empty(r.drive_torque_Nm, digits), false},
+        {"check_relative_equilibrium", finite_or_empty(p.check_relative_equilibrium, digits), false},
         {"stable", has ? std::string(p.spectrum.stable ? "yes" : "no") : "", true},
-        {"largest_real_per_s", has ? number(p.spectrum.largest_real, digits) : "", false},
+        {"largest_real_per_s", has ? finite_or_empty(p.spectrum.largest_real, digits) : "", false},
     };
 }
 
 std::vector<Cell> mode_cells(const dynamics::Mode& m, int digits) {
     return {
         {"mode", m.name, true},
-        {"real_per_s", number(m.eigenvalue.real(), digits), false},
-        {"imag_per_s", number(m.eigenvalue.imag(), digits), false},
-        {"frequency_Hz", number(m.frequency_Hz, digits), false},
-        {"damping_ratio", number(m.damping_ratio, digits), false},
-        {"time_to_half_or_double_s", number(m.time_to_half_or_double_s, digits), false},
-        {"steer_roll_ratio", number(m.steer_roll_ratio, digits), false},
-        {"roll_participation", number(m.roll, digits), false},
-        {"steer_participation", number(m.steer, digits), false},
-        {"yaw_participation", number(m.yaw, digits), false},
-        {"lateral_participation", number(m.lateral, digits), false},
+        {"real_per_s", finite_or_empty(m.eigenvalue.real(), digits), false},
+        {"imag_per_s", finite_or_empty(m.eigenvalue.imag(), digits), false},
+        {"frequency_Hz", finite_or_empty(m.frequency_Hz, digits), false},
+        {"damping_ratio", finite_or_empty(m.damping_ratio, digits), false},
+        {"time_to_half_or_double_s", finite_or_empty(m.time_to_half_or_double_s, digits), false},
+        {"steer_roll_ratio", finite_or_empty(m.steer_roll_ratio, digits), false},
+        {"roll_participation", finite_or_empty(m.roll, digits), false},
+        {"steer_participation", finite_or_empty(m.steer, digits), false},
+        {"yaw_participation", finite_or_empty(m.yaw, digits), false},
+        {"lateral_participation", finite_or_empty(m.lateral, digits), false},
     };
 }
 
@@ -71,13 +65,13 @@ std::string json_value(const Cell& c) {
 
 void write_json_point(std::ostream& out, const solver::StabilityPoint& p, const std::string& indent) {
     out << indent << "{\n";
-    for (const Cell& c : point_cells(p, kSignificantDigits)) {
+    for (const Cell& c : point_cells(p, kDefaultSignificantDigits)) {
         out << indent << "  \"" << c.name << "\": " << json_value(c) << ",\n";
     }
     out << indent << "  \"modes\": [";
     for (std::size_t i = 0; i < p.spectrum.modes.size(); ++i) {
         out << (i == 0 ? "\n" : ",\n") << indent << "    {";
-        const std::vector<Cell> cells = mode_cells(p.spectrum.modes[i], kSignificantDigits);
+        const std::vector<Cell> cells = mode_cells(p.spectrum.modes[i], kDefaultSignificantDigits);
         for (std::size_t k = 0; k < cells.size(); ++k) {
             out << (k == 0 ? "" : ", ") << '"' << cells[k].name << "\": " << json_value(cells[k]);
         }
@@ -90,14 +84,14 @@ void write_csv(std::ostream& out, std::span<const solver::StabilityPoint> points
     solver::StabilityPoint empty;
     const dynamics::Mode no_mode;
     bool first = true;
-    for (const Cell& c : point_cells(empty, kSignificantDigits)) {
+    for (const Cell& c : point_cells(empty, kDefaultSignificantDigits)) {
         out << (first ? "" : ",") << c.name;
         first = false;
     }
-    for (const Cell& c : mode_cells(no_mode, kSignificantDigits)) out << ',' << c.name;
+    for (const Cell& c : mode_cells(no_mode, kDefaultSignificantDigits)) out << ',' << c.name;
     out << '\n';
     for (const solver::StabilityPoint& p : points) {
-        const std::vector<Cell> leading = point_cells(p, kSignificantDigits);
+        const std::vector<Cell> leading = point_cells(p, kDefaultSignificantDigits);
         auto row = [&](const std::vector<Cell>& modes) {
             bool f = true;
             for (const Cell& c : leading) {
@@ -108,11 +102,11 @@ void write_csv(std::ostream& out, std::span<const solver::StabilityPoint> points
             out << '\n';
         };
         if (p.spectrum.modes.empty()) {
-            std::vector<Cell> blank = mode_cells(no_mode, kSignificantDigits);
+            std::vector<Cell> blank = mode_cells(no_mode, kDefaultSignificantDigits);
             for (Cell& c : blank) c.text.clear();
             row(blank);
         }
-        for (const dynamics::Mode& m : p.spectrum.modes) row(mode_cells(m, kSignificantDigits));
+        for (const dynamics::Mode& m : p.spectrum.modes) row(mode_cells(m, kDefaultSignificantDigits));
     }
 }
 
@@ -177,8 +171,9 @@ std::span<const std::string_view> stability_summary_columns() { return kSummaryC
 std::vector<std::string> stability_summary_cells(const dynamics::Spectrum& s) {
     if (s.modes.empty()) return std::vector<std::string>(kSummaryColumns.size());
     const dynamics::ModeSummary m = dynamics::summarise(s);
-    return {number(m.weave_frequency_Hz), number(m.weave_damping_ratio), number(m.wobble_frequency_Hz),
-            number(m.wobble_damping_ratio), number(m.capsize_rate_per_s), number(m.largest_real_per_s),
+    const auto cell = [](double x) { return finite_or_empty(x, kDefaultSignificantDigits); };
+    return {cell(m.weave_frequency_Hz),  cell(m.weave_damping_ratio), cell(m.wobble_frequency_Hz),
+            cell(m.wobble_damping_ratio), cell(m.capsize_rate_per_s),  cell(m.largest_real_per_s),
             m.stable ? "yes" : "no"};
 }
 

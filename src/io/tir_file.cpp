@@ -1,4 +1,5 @@
 #include "io/tir_file.hpp"
+#include "io/plain_text.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -17,29 +18,20 @@ std::string upper(std::string_view text) {
     return out;
 }
 
-std::string_view trim(std::string_view s) {
-    const auto space = [](char ch) { return std::isspace(static_cast<unsigned char>(ch)) != 0; };
-    while (!s.empty() && space(s.front())) s.remove_prefix(1);
-    while (!s.empty() && space(s.back())) s.remove_suffix(1);
-    return s;
-}
-
-std::string location(const std::string& file, int line) { return file + ":" + std::to_string(line) + ": "; }
-
 // A comment starts with `$` or `!` outside quotes.
 bool is_comment_start(char ch) { return ch == '$' || ch == '!'; }
 
 // The value right of `=`: a quoted string, or the text up to a comment.
 TirValue parse_value(std::string_view raw, const std::string& file, int line) {
-    std::string_view v = trim(raw);
+    std::string_view v = trim_blanks(raw);
     TirValue out;
     out.line = line;
     if (!v.empty() && v.front() == '\'') {
         const std::size_t close = v.find('\'', 1);
-        if (close == std::string_view::npos) throw InputError(location(file, line) + "unterminated quoted value");
-        const std::string_view rest = trim(v.substr(close + 1));
+        if (close == std::string_view::npos) throw InputError(file_line(file, line) + "unterminated quoted value");
+        const std::string_view rest = trim_blanks(v.substr(close + 1));
         if (!rest.empty() && !is_comment_start(rest.front())) {
-            throw InputError(location(file, line) + "unexpected text after the quoted value: '" + std::string(rest) +
+            throw InputError(file_line(file, line) + "unexpected text after the quoted value: '" + std::string(rest) +
                              "'");
         }
         out.text = std::string(v.substr(1, close - 1));
@@ -48,7 +40,7 @@ TirValue parse_value(std::string_view raw, const std::string& file, int line) {
     }
     std::size_t end = 0;
     while (end < v.size() && !is_comment_start(v[end])) ++end;
-    out.text = std::string(trim(v.substr(0, end)));
+    out.text = std::string(trim_blanks(v.substr(0, end)));
     return out;
 }
 
@@ -73,7 +65,7 @@ const TirValue* TirFile::find(std::string_view section, std::string_view key) co
 
 InputError TirFile::error_at(std::string_view section, std::string_view key, const std::string& what) const {
     const TirValue* v = find(section, key);
-    const std::string where = v ? location(file_, v->line) : file_ + ": ";
+    const std::string where = v ? file_line(file_, v->line) : file_ + ": ";
     return InputError(where + "[" + std::string(section) + "] " + std::string(key) + ": " + what);
 }
 
@@ -109,14 +101,14 @@ TirFile parse_tir_text(const std::string& text, const std::string& name) {
     while (std::getline(in, raw_line)) {
         ++line;
         if (!raw_line.empty() && raw_line.back() == '\r') raw_line.pop_back();  // CRLF
-        const std::string_view l = trim(raw_line);
+        const std::string_view l = trim_blanks(raw_line);
         if (l.empty() || is_comment_start(l.front())) continue;
         if (l.front() == '[') {
             const std::size_t close = l.find(']');
-            if (close == std::string_view::npos) throw InputError(location(name, line) + "unterminated section header");
-            current_name = upper(trim(l.substr(1, close - 1)));
+            if (close == std::string_view::npos) throw InputError(file_line(name, line) + "unterminated section header");
+            current_name = upper(trim_blanks(l.substr(1, close - 1)));
             if (sections.count(current_name) != 0) {
-                throw InputError(location(name, line) + "duplicate section [" + current_name + "]");
+                throw InputError(file_line(name, line) + "duplicate section [" + current_name + "]");
             }
             current = &sections[current_name];
             in_table = false;
@@ -126,14 +118,14 @@ TirFile parse_tir_text(const std::string& text, const std::string& name) {
         if (in_table) continue;
         const std::size_t eq = l.find('=');
         if (eq == std::string_view::npos) {
-            throw InputError(location(name, line) + "expected 'KEY = value' or a [SECTION] header, got '" +
+            throw InputError(file_line(name, line) + "expected 'KEY = value' or a [SECTION] header, got '" +
                              std::string(l) + "'");
         }
-        if (current == nullptr) throw InputError(location(name, line) + "a key before the first [SECTION] header");
-        const std::string key = upper(trim(l.substr(0, eq)));
-        if (key.empty()) throw InputError(location(name, line) + "a value without a key");
+        if (current == nullptr) throw InputError(file_line(name, line) + "a key before the first [SECTION] header");
+        const std::string key = upper(trim_blanks(l.substr(0, eq)));
+        if (key.empty()) throw InputError(file_line(name, line) + "a value without a key");
         if (current->count(key) != 0) {
-            throw InputError(location(name, line) + "duplicate key [" + current_name + "] " + key + " (first on line " +
+            throw InputError(file_line(name, line) + "duplicate key [" + current_name + "] " + key + " (first on line " +
                              std::to_string(current->at(key).line) + ")");
         }
         (*current)[key] = parse_value(l.substr(eq + 1), name, line);

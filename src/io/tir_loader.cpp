@@ -1,4 +1,5 @@
 #include "io/tir_loader.hpp"
+#include "io/plain_text.hpp"
 
 #include <array>
 #include <cctype>
@@ -203,12 +204,6 @@ constexpr CoefficientSection kCoefficientSections[] = {
     {"ALIGNING_COEFFICIENTS", false},    {"OVERTURNING_COEFFICIENTS", false},  {"ROLLING_COEFFICIENTS", false},
 };
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return out;
-}
-
 // One unit name of [UNITS] and its factor to SI.
 struct UnitName {
     std::string_view name;
@@ -241,7 +236,7 @@ double unit_factor(const TirFile& f, std::string_view key, std::span<const UnitN
     const TirValue* v = f.find("UNITS", key);
     if (v == nullptr) return 1.0;
     for (const UnitName& u : units) {
-        if (lower(v->text) == u.name) return u.to_si;
+        if (lowercase(v->text) == u.name) return u.to_si;
     }
     throw f.error_at("UNITS", key, "unknown unit '" + v->text + "' (expected one of " + unit_list(units) + ")");
 }

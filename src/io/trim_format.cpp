@@ -9,10 +9,8 @@
 namespace steadyturn::io {
 namespace {
 
-std::string number_cell(double x, int digits) { return std::isfinite(x) ? format_significant(x, digits) : ""; }
-
 std::string optional_cell(const std::optional<double>& x, double scale, int digits) {
-    return x ? number_cell(*x * scale, digits) : std::string{};
+    return x ? finite_or_empty(*x * scale, digits) : std::string{};
 }
 
 }  // namespace
@@ -26,8 +24,8 @@ std::vector<LeadingCell> trim_cells(const solver::TrimResult& t, int digits) {
         {"target_speed_kmh", optional_cell(t.target.speed_mps, kKmhPerMps, digits)},
         {"target_radius_m", optional_cell(t.target.radius_m, 1.0, digits)},
         {"target_roll_deg", optional_cell(t.target.roll_rad, 1.0 / kRadPerDeg, digits)},
-        {"speed_error_rel", number_cell(t.speed_error_rel, digits)},
-        {"radius_error_rel", number_cell(t.radius_error_rel, digits)},
+        {"speed_error_rel", finite_or_empty(t.speed_error_rel, digits)},
+        {"radius_error_rel", finite_or_empty(t.radius_error_rel, digits)},
         {"trim_iterations", std::to_string(t.iterations)},
         {"point_solves", std::to_string(t.point_solves)},
     };

@@ -1,4 +1,5 @@
 #include "io/yaml_reader.hpp"
+#include "io/plain_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,7 +13,10 @@
 
 namespace steadyturn::io {
 
-namespace {
+// Not in the anonymous namespace: StrictMap::State, a named class, holds
+// entries (GCC warns of a named class with a member of internal linkage when
+// this file is part of a unity build).
+namespace strict_map_detail {
 
 struct Entry {
     std::string key;
@@ -22,6 +26,12 @@ struct Entry {
     std::shared_ptr<StrictMap::State> map;                 // set once read as a map
     std::vector<std::shared_ptr<StrictMap::State>> items;  // set once read as a list of maps
 };
+
+}  // namespace strict_map_detail
+
+using strict_map_detail::Entry;
+
+namespace {
 
 // An unknown-key message names the first key and at most this many others
 // (a file of 300 000 stray keys must not give a 5 MB line).
@@ -47,8 +57,6 @@ std::string describe(const YAML::Node& node) {
     }
 }
 
-std::string location(const std::string& file, int line) { return file + ":" + std::to_string(line) + ": "; }
-
 }  // namespace
 
 struct StrictMap::State {
@@ -66,7 +74,7 @@ struct StrictMap::State {
         for (const auto& pair : node) {
             const int key_line = line_of(pair.first, line);
             if (!pair.first.IsScalar()) {
-                throw InputError(location(*file, key_line) + (path.empty() ? "" : path + ": ") +
+                throw InputError(file_line(*file, key_line) + (path.empty() ? "" : path + ": ") +
                                  "a key must be a plain name, got " + describe(pair.first));
             }
             Entry entry;
@@ -80,7 +88,7 @@ struct StrictMap::State {
         index.reserve(entries.size());
         for (std::size_t k = 0; k < entries.size(); ++k) {
             if (!index.emplace(entries[k].key, k).second) {
-                throw InputError(location(*file, entries[k].key_line) + "duplicate key " +
+                throw InputError(file_line(*file, entries[k].key_line) + "duplicate key " +
                                  in_quotes(join(path, entries[k].key)));
             }
         }
@@ -97,14 +105,14 @@ struct StrictMap::State {
     // Errors about a value point at its key: the value may be empty (yaml-cpp
     // then marks the next line) or a block that starts on a later line.
     InputError error_at(const Entry& e, const std::string& what) const {
-        return InputError(location(*file, e.key_line) + join(path, e.key) + ": " + what);
+        return InputError(file_line(*file, e.key_line) + join(path, e.key) + ": " + what);
     }
 
     // The entry for `key`, marked as read; `expected` describes it if missing.
     Entry& require(std::string_view key, const std::string& expected) {
         Entry* e = find(key);
         if (e == nullptr) {
-            throw InputError(location(*file, line) + "missing key '" + join(path, key) + "' (" + expected + ")");
+            throw InputError(file_line(*file, line) + "missing key '" + join(path, key) + "' (" + expected + ")");
         }
         e->used = true;
         return *e;
@@ -181,7 +189,7 @@ std::vector<StrictMap> StrictMap::list_of_maps(std::string_view key) const {
             const std::string item_path = join(state_->path, key) + "[" + std::to_string(i) + "]";
             const int item_line = line_of(item, e.key_line);
             if (!item.IsMap()) {
-                throw InputError(location(*state_->file, item_line) + item_path + ": expected a map, got " +
+                throw InputError(file_line(*state_->file, item_line) + item_path + ": expected a map, got " +
                                  describe(item));
             }
             e.items.push_back(std::make_shared<State>(item, state_->file, item_path, item_line));
@@ -196,7 +204,7 @@ void StrictMap::reject_unknown_keys() const {
     std::vector<std::pair<int, std::string>> unknown;  // (line, key path)
     state_->collect_unknown(unknown);
     if (unknown.empty()) return;
-    std::string message = location(*state_->file, unknown.front().first) + "unknown key " + in_quotes(unknown.front().second);
+    std::string message = file_line(*state_->file, unknown.front().first) + "unknown key " + in_quotes(unknown.front().second);
     if (unknown.size() > 1) {
         message += " (also";
         const std::size_t listed = std::min(unknown.size(), kMaxListedUnknownKeys + 1);
@@ -209,11 +217,11 @@ void StrictMap::reject_unknown_keys() const {
 
 InputError StrictMap::error_at(std::string_view key, const std::string& what) const {
     if (const Entry* e = state_->find(key)) return state_->error_at(*e, what);
-    return InputError(location(*state_->file, state_->line) + join(state_->path, key) + ": " + what);
+    return InputError(file_line(*state_->file, state_->line) + join(state_->path, key) + ": " + what);
 }
 
 InputError StrictMap::error(const std::string& what) const {
-    return InputError(location(*state_->file, state_->line) + (state_->path.empty() ? "" : state_->path + ": ") +
+    return InputError(file_line(*state_->file, state_->line) + (state_->path.empty() ? "" : state_->path + ": ") +
                       what);
 }
 
@@ -226,7 +234,7 @@ StrictMap load_yaml_text(const std::string& text, const std::string& name) {
     // other bytes on into keys and values unchecked.
     if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos) {
         const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
-        throw InputError(location(name, static_cast<int>(line)) + "not UTF-8 text: byte " +
+        throw InputError(file_line(name, static_cast<int>(line)) + "not UTF-8 text: byte " +
                          excerpt(text.substr(bad, 1)) + " at offset " + std::to_string(bad) +
                          " (parameter files are UTF-8)");
     }
@@ -234,17 +242,17 @@ StrictMap load_yaml_text(const std::string& text, const std::string& name) {
     try {
         documents = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
-        throw InputError(location(name, e.mark.line + 1) + "YAML syntax error: " + e.msg);
+        throw InputError(file_line(name, e.mark.line + 1) + "YAML syntax error: " + e.msg);
     }
     if (documents.empty() || documents.front().IsNull()) {
         throw InputError(name + ": empty file (expected a map of keys)");
     }
     if (documents.size() > 1) {
-        throw InputError(location(name, line_of(documents[1], 1)) + "more than one YAML document (expected one map)");
+        throw InputError(file_line(name, line_of(documents[1], 1)) + "more than one YAML document (expected one map)");
     }
     const YAML::Node& root = documents.front();
     if (!root.IsMap()) {
-        throw InputError(location(name, line_of(root, 1)) + "expected a map of keys at the top level, got " +
+        throw InputError(file_line(name, line_of(root, 1)) + "expected a map of keys at the top level, got " +
                          describe(root));
     }
     constexpr int kFirstLine = 1;
