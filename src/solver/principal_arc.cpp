@@ -299,7 +299,8 @@ int PrincipalArc::cover_all() {
 int PrincipalArc::cover_speed(double speed_mps) {
     int evaluations = 0;
     if (empty()) return evaluations;
-    while (step(-1, evaluations)) {
+    const bool as_needed = options_.speed_low_side_as_needed && options_.stop_at_ends;
+    while ((!as_needed || node(0).speed_mps >= speed_mps) && step(-1, evaluations)) {
     }
     double fastest = 0.0;
     for (std::size_t i = 0; i < size(); ++i) fastest = std::max(fastest, node(i).speed_mps);

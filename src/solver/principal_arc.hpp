@@ -92,6 +92,14 @@ struct ArcOptions {
     // limit stop it. For listing the other roots of a (φ, δ)
     // (solver/root_listing.hpp), never for the reported turn.
     bool stop_at_ends = true;
+    // cover_speed: trace the low-speed side only until a node is slower than
+    // the speed asked for (or that side ends), not to its end. With
+    // stop_at_ends the speed falls strictly along that side away from the
+    // seed (a node as fast as the one before ends it), so the nodes left
+    // untraced are all slower and cannot hold the first crossing: the speed
+    // point is the same bit for bit, only its residual count changes. For
+    // the trim's scan (solver/trim.cpp); maps keep their counts.
+    bool speed_low_side_as_needed = false;
 };
 
 struct ArcNode {
