@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "solver/arc_point.hpp"
+#include "solver/turn_sensitivity.hpp"
 #include "vehicle/rider_pose.hpp"
 
 namespace steadyturn::solver {
@@ -25,28 +26,75 @@ std::string_view to_string(NewtonStatus s) {
     return "unknown";
 }
 
-// solve_point on the principal arc (MODEL.md §6: the same root as every
-// other command; no warm start, which could land on another root); remembers
-// the last point that has no steady turn, for the trim's reason.
-class WarmSolver {
+// The turns an outer Newton meets, each with the implicit derivatives of
+// its V and R (solver/turn_sensitivity.hpp), so that no outer Jacobian is
+// taken by finite differences over point solves:
+//  - cold: each is `point`'s answer at (φ, δ), the principal arc's crossing
+//    (MODEL.md §6: the same root as every other command);
+//  - warm: each is Newton from the last one's predictor x + dx/da Δa with
+//    the inverse Jacobian carried on (no arc, so the root is the one the
+//    family of the last turn leads to: its caller proves what it found).
+// Remembers the last point that has no steady turn, for the trim's reason.
+class TurnFollower {
 public:
-    WarmSolver(const vehicle::Vehicle& v, const PointOptions& options) : v_(v), options_(options) {}
+    struct Turn {
+        PointResult point;
+        TurnSensitivity sensitivity;
+    };
 
-    PointResult solve(double roll_rad, double steer_rad, const State* /*warm*/) {
-        PointResult p = solve_point(v_, roll_rad, steer_rad, options_);
+    TurnFollower(const vehicle::Vehicle& v, const PointOptions& options, bool warm)
+        : v_(v), warm_(warm) {
+        // The iterates' relative-equilibrium check reads nothing the Newton
+        // needs; the accepted turn is solved again as every point is.
+        trial_options_ = options;
+        trial_options_.relative_equilibrium_check = !warm;
+    }
+
+    // Continues from a turn solved elsewhere (warm only).
+    void start_from(const PointResult& p) { remember(p); }
+
+    // The turn at (φ, δ), or the point that says why there is none; when it
+    // is solved, last() is it with its derivatives (empty if they do not
+    // exist).
+    PointResult solve(double roll_rad, double steer_rad) {
+        PointResult p;
+        if (warm_ && last_) {
+            const Eigen::Vector2d step(roll_rad - last_->point.roll_rad, steer_rad - last_->point.steer_rad);
+            const State start = last_->point.solution + last_->sensitivity.d_unknowns * step;
+            equilibrium::Jacobian inverse = last_->sensitivity.inverse_jacobian;
+            p = solve_point(v_, roll_rad, steer_rad, trial_options_, &start, &inverse);
+        } else {
+            p = solve_point(v_, roll_rad, steer_rad, trial_options_);
+        }
         ++solves_;
-        if (p.status != PointStatus::solved) failed_ = p;
+        // A failed trial keeps the last turn: the next trial (a shorter
+        // step) is predicted from it.
+        if (p.status != PointStatus::solved) {
+            failed_ = p;
+        } else {
+            remember(p);
+        }
         return p;
     }
 
+    const std::optional<Turn>& last() const { return last_; }
     int solves() const { return solves_; }
     const std::optional<PointResult>& last_failure() const { return failed_; }
 
 private:
+    void remember(const PointResult& p) {
+        last_.reset();
+        const std::optional<TurnSensitivity> s =
+            turn_sensitivity(v_, p.roll_rad, p.steer_rad, p.pitch_rad, p.solution);
+        if (s) last_ = Turn{p, *s};
+    }
+
     const vehicle::Vehicle& v_;
-    const PointOptions& options_;
+    PointOptions trial_options_;
+    bool warm_;
     int solves_ = 0;
     std::optional<PointResult> failed_;
+    std::optional<Turn> last_;
 };
 
 // MODEL.md §10, point-mass limit: tan φ → V²/(g R) for a large radius.
@@ -60,29 +108,54 @@ double steer_guess_rad(const vehicle::Vehicle& v, double roll_rad, double radius
     return std::copysign(v.wheelbase_m * std::cos(roll_rad) / (radius_m * std::cos(v.caster_rad)), roll_rad);
 }
 
-// The trim problem of one target: its unknowns and its relative errors.
+// The trim problem of one target: its unknowns, its relative errors and
+// their derivatives from a turn's implicit ones.
 template <int N>
 struct Problem {
     using Vector = Eigen::Matrix<double, N, 1>;
+    using Matrix = Eigen::Matrix<double, N, N>;
     Vector start;
     // (φ, δ) of the unknowns x.
     std::function<std::pair<double, double>(const Vector&)> angles;
     // The relative errors of a solved point.
     std::function<Vector(const PointResult&)> errors;
+    // ∂errors/∂unknowns from d(V, R)/d(φ, δ).
+    std::function<Matrix(const TurnSensitivity&)> jacobian;
 };
+
+// Newton on the problem's relative errors (solver/newton.hpp) from a solved
+// start; `follower` solves the iterates (cold: each is `point`'s answer) and
+// differentiates them. Returns the Newton's summary; x the last accepted
+// iterate.
+template <int N>
+NewtonSummary newton_on_turns(const Problem<N>& problem, TurnFollower& follower, typename Problem<N>::Vector& x,
+                              const NewtonOptions& options) {
+    using Vector = typename Problem<N>::Vector;
+    using Matrix = typename Problem<N>::Matrix;
+    auto evaluate = [&](const Vector& xt, Vector& r, Matrix& J) {
+        r.setConstant(kNaN);
+        J.setConstant(kNaN);
+        const auto [roll, steer] = problem.angles(xt);
+        const PointResult p = follower.solve(roll, steer);
+        if (p.status != PointStatus::solved) return;
+        r = problem.errors(p);
+        if (follower.last()) J = problem.jacobian(follower.last()->sensitivity);
+    };
+    return newton_solve<N>(evaluate, x, options);
+}
 
 template <int N>
 TrimResult solve_trim(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& options,
                       const Problem<N>& problem) {
     using Vector = typename Problem<N>::Vector;
-    using Matrix = Eigen::Matrix<double, N, N>;
     TrimResult out;
     out.target = target;
-    WarmSolver solver(v, options.point);
-    State warm = State::Constant(kNaN);
+    // Every iterate is `point`'s answer (MODEL.md §6: the same root as every
+    // other command; a warm start could land on another root).
+    TurnFollower follower(v, options.point, false);
     auto solve_at = [&](const Vector& x) {
         const auto [roll, steer] = problem.angles(x);
-        return solver.solve(roll, steer, warm.allFinite() ? &warm : nullptr);
+        return follower.solve(roll, steer);
     };
 
     // A solved start: the guess, pulled towards upright until it solves. When
@@ -92,45 +165,25 @@ TrimResult solve_trim(const vehicle::Vehicle& v, const TrimTarget& target, const
     // points the outer Newton meets on its way say little.
     Vector x = problem.start;
     std::optional<PointResult> guess_failure;
+    bool started = false;
     for (int k = 0; k < options.guess_attempts; ++k, x *= options.guess_shrink) {
         const PointResult p = solve_at(x);
         if (p.status == PointStatus::solved) {
-            warm = p.solution;
+            started = true;
             break;
         }
         if (k == 0) guess_failure = p;
     }
 
-    auto evaluate = [&](const Vector& xt, Vector& r, Matrix& J) {
-        r.setConstant(kNaN);
-        J.setConstant(kNaN);
-        const PointResult p = solve_at(xt);
-        if (p.status != PointStatus::solved) return;
-        warm = p.solution;
-        r = problem.errors(p);
-        for (int k = 0; k < N; ++k) {
-            // Forward difference, backward where the forward point fails
-            // (at the edge of the region where steady turns exist).
-            for (const double h : {options.difference_step_rad, -options.difference_step_rad}) {
-                Vector xk = xt;
-                xk[k] += h;
-                const PointResult pk = solve_at(xk);
-                warm = p.solution;
-                if (pk.status != PointStatus::solved) continue;
-                J.col(k) = (problem.errors(pk) - r) / h;
-                break;
-            }
-        }
-    };
-    const NewtonSummary s = warm.allFinite() ? newton_solve<N>(evaluate, x, options.newton) : NewtonSummary{};
+    const NewtonSummary s = started ? newton_on_turns<N>(problem, follower, x, options.newton) : NewtonSummary{};
     out.iterations = s.iterations;
 
-    const PointResult final_point = warm.allFinite() ? solve_at(x) : PointResult{};
-    out.point_solves = solver.solves();
+    const PointResult final_point = started ? solve_at(x) : PointResult{};
+    out.point_solves = follower.solves();
     if (s.status == NewtonStatus::converged && final_point.status == PointStatus::solved) {
         out.status = TrimStatus::trimmed;
         out.point = final_point;
-    } else if (const auto& failed = guess_failure ? guess_failure : solver.last_failure()) {
+    } else if (const auto& failed = guess_failure ? guess_failure : follower.last_failure()) {
         out.status = TrimStatus::no_trim;
         out.point = *failed;
         out.reason = failed->status == PointStatus::no_steady_turn ? std::string(to_string(failed->reason))
@@ -287,6 +340,48 @@ std::optional<PointResult> close_bracket(const vehicle::Vehicle& v, double sense
     return p;
 }
 
+Problem<2> speed_radius_problem(double speed_mps, double radius_m) {
+    Problem<2> p;
+    p.angles = [](const Eigen::Vector2d& x) { return std::pair{x[0], x[1]}; };
+    p.errors = [=](const PointResult& q) {
+        return Eigen::Vector2d(q.speed_mps / speed_mps - 1.0, q.radius_m / radius_m - 1.0);
+    };
+    p.jacobian = [=](const TurnSensitivity& d) {
+        return Eigen::Matrix2d(Eigen::Vector2d(1.0 / speed_mps, 1.0 / radius_m).asDiagonal() * d.d_speed_radius);
+    };
+    return p;
+}
+
+// The bracket closed by Newton on (φ, δ) for (V*, R*) from the scan's turn
+// at `hi`, each iterate solved warm from the last with its implicit
+// derivatives (a few residuals each, where a regula falsi trial in φ traces
+// a whole arc). Newton follows the family of roots through that turn; what
+// it lands on is the trim only when it is what the regula falsi would have
+// accepted, which is then checked as such: φ* inside the bracket, and the
+// j-th turn at V* of the principal arc of φ* (traced from its seed) meeting
+// R* to the trim tolerance. That turn is returned; empty otherwise, and the
+// regula falsi closes the bracket.
+std::optional<PointResult> close_bracket_by_newton(const vehicle::Vehicle& v, double sense, double speed,
+                                                   double radius, std::size_t j, double lo, double hi,
+                                                   const PointResult& at_hi,
+                                                   const TrimOptions& options, int& solves, int& iterations) {
+    TurnFollower follower(v, options.point, true);
+    follower.start_from(at_hi);
+    if (!follower.last()) return std::nullopt;
+    const Problem<2> problem = speed_radius_problem(speed, radius);
+    Eigen::Vector2d x(at_hi.roll_rad, at_hi.steer_rad);
+    const NewtonSummary s = newton_on_turns<2>(problem, follower, x, options.newton);
+    solves += follower.solves();
+    iterations += s.iterations;
+    const double roll = sense * x[0];  // in the bracket: on the target's side of upright, too
+    if (s.status != NewtonStatus::converged || roll < lo || roll > hi) return std::nullopt;
+    const RollTurns t = turns_at_speed(v, x[0], speed, options, solves);
+    if (t.turns.size() <= j || !(std::abs(radius_error(t.turns[j], radius)) < options.newton.residual_tolerance)) {
+        return std::nullopt;
+    }
+    return t.turns[j];
+}
+
 // Speed + radius: the smallest |φ| with a turn of `point` of speed V* and
 // radius R* (docs/model-choices.md). The scan climbs in φ from half the
 // point-mass roll (where R ≈ 2 R*) by options.roll_scan_step_rad; at each
@@ -343,8 +438,12 @@ TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target
             std::optional<PointResult> best;
             for (std::size_t j = 0; j < std::min(e_lo.size(), e_hi.size()); ++j) {
                 if ((e_lo[j] > 0.0) == (e_hi[j] > 0.0)) continue;
-                const std::optional<PointResult> p = close_bracket(v, sense, speed, radius, j, lo, e_lo[j], hi,
-                                                                   e_hi[j], t_hi.turns[j], options, solves, iterations);
+                std::optional<PointResult> p = close_bracket_by_newton(v, sense, speed, radius, j, lo, hi,
+                                                                       t_hi.turns[j], options, solves, iterations);
+                if (!p) {
+                    p = close_bracket(v, sense, speed, radius, j, lo, e_lo[j], hi, e_hi[j], t_hi.turns[j], options,
+                                      solves, iterations);
+                }
                 if (p && (!best || std::abs(p->roll_rad) < std::abs(best->roll_rad))) best = p;
             }
             if (best) return finish(target, TrimStatus::trimmed, *best, iterations, solves);
@@ -382,8 +481,12 @@ std::string_view to_string(TrimStatus s) {
     return "unknown";
 }
 
-TrimResult trim(const vehicle::Vehicle& any_side, const TrimTarget& target, const TrimOptions& options) {
+TrimResult trim(const vehicle::Vehicle& any_side, const TrimTarget& target, const TrimOptions& given) {
     check_target(target);
+    // The speed points of the trim need the low-speed side of an arc only
+    // down to its first node slower than V* (the same point, bit for bit).
+    TrimOptions options = given;
+    options.point.arc.speed_low_side_as_needed = true;
     // MODEL.md §11: the rider's pose takes the side of the target turn for
     // the whole trim, so iterates crossing φ = 0 do not flip it.
     const double turn_sense = target.roll_rad ? *target.roll_rad : (target.left ? -1.0 : 1.0);
@@ -399,12 +502,8 @@ TrimResult trim(const vehicle::Vehicle& any_side, const TrimTarget& target, cons
         const double speed = *target.speed_mps;
         const double radius = *target.radius_m;
         const double roll = (target.left ? -1.0 : 1.0) * roll_guess_rad(v, speed, radius);
-        Problem<2> p;
+        Problem<2> p = speed_radius_problem(speed, radius);
         p.start = {roll, steer_guess_rad(v, roll, radius)};
-        p.angles = [](const Eigen::Vector2d& x) { return std::pair{x[0], x[1]}; };
-        p.errors = [=](const PointResult& q) {
-            return Eigen::Vector2d(q.speed_mps / speed - 1.0, q.radius_m / radius - 1.0);
-        };
         TrimResult newton = solve_trim<2>(v, target, options, p);
         if (newton.status == TrimStatus::trimmed) {
             newton.point_solves += scanned.point_solves;
@@ -426,10 +525,12 @@ TrimResult trim(const vehicle::Vehicle& any_side, const TrimTarget& target, cons
         const double radius = speed * speed / (v.gravity_mps2 * std::tan(std::abs(roll)));
         p.start[0] = steer_guess_rad(v, roll, radius);
         p.errors = [=](const PointResult& q) { return Eigen::Matrix<double, 1, 1>(q.speed_mps / speed - 1.0); };
+        p.jacobian = [=](const TurnSensitivity& d) { return Eigen::Matrix<double, 1, 1>(d.d_speed_radius(0, 1) / speed); };
     } else {
         const double radius = *target.radius_m;
         p.start[0] = steer_guess_rad(v, roll, radius);
         p.errors = [=](const PointResult& q) { return Eigen::Matrix<double, 1, 1>(q.radius_m / radius - 1.0); };
+        p.jacobian = [=](const TurnSensitivity& d) { return Eigen::Matrix<double, 1, 1>(d.d_speed_radius(1, 1) / radius); };
     }
     return solve_trim<1>(v, target, options, p);
 }

@@ -5,11 +5,14 @@
 //
 //   speed + radius:  the smallest |φ| whose first crossing of V* along its
 //                    arc (a roll × speed map's point) has radius R*: a scan
-//                    in φ, then regula falsi on (R − R*)/R*
+//                    in φ, the bracket closed by Newton on (φ, δ) and
+//                    proven on the arc of the φ found (else regula falsi on
+//                    (R − R*)/R*)
 //   speed + roll:    the first crossing of V* on the arc of φ*
 //   radius + roll:   δ ↦ (R − R*)/R* by the damped Newton of
-//                    solver/newton.hpp with a forward-difference Jacobian
-//                    over solve_point calls (φ = φ* fixed)
+//                    solver/newton.hpp over solve_point calls (φ = φ*
+//                    fixed), its Jacobian the implicit derivative of each
+//                    point (solver/turn_sensitivity.hpp)
 //
 // Converged means the relative errors are below 1e-10 (speed: 1e-12, the
 // speed point's own tolerance).
@@ -45,14 +48,9 @@ struct TrimOptions {
     PointOptions point;
     // Outer Newton on the relative errors of V and R: 1e-10 is the trim
     // tolerance; one polish step takes it to the point solver's round-off.
-    // Each trial step costs N + 1 point solves, so a step is halved at most
-    // 12 times (to 1/4096): a target that needs more is out of reach.
+    // Each trial step costs a point solve, so a step is halved at most 12
+    // times (to 1/4096): a target that needs more is out of reach.
     NewtonOptions newton{.residual_tolerance = 1e-10, .max_iterations = 30, .polish_steps = 1, .max_backtracks = 12};
-    // Forward-difference step in φ and δ. The point is solved to ~1e-16
-    // (round-off), so the difference quotient carries ~1e-16/h relative
-    // noise and O(h) truncation: 1e-7 rad balances them at ~1e-8, ample for
-    // Newton's convergence (the answer's accuracy is set by the residual).
-    double difference_step_rad = 1e-7;
     // When the first guess has no steady turn (e.g. a thick-tyre roll beyond
     // the guess), it is pulled towards upright by this factor at most this
     // many times, looking for a solved start.
@@ -81,8 +79,8 @@ struct TrimResult {
     PointResult point;  // at the trimmed (φ, δ); for no_trim the failed point of `reason`
     double speed_error_rel = kNaN;   // (V − V*)/V* of `point`, when V* is a target
     double radius_error_rel = kNaN;  // (R − R*)/R*
-    int iterations = 0;              // outer Newton iterations
-    int point_solves = 0;            // solve_point calls
+    int iterations = 0;              // outer Newton (or regula falsi) iterations
+    int point_solves = 0;            // solves of a point: the arcs' speed points and the Newton's iterates
 };
 
 // Throws std::invalid_argument unless exactly two of the target's values are

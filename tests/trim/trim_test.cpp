@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "io/tyre_loader.hpp"
 #include "io/vehicle_loader.hpp"
@@ -162,6 +163,34 @@ TEST(Trim, SmallestRollAlsoPastTheArcsSpeedMaximum) {
         const solver::PointResult first = solver::solve_speed_on_arc(v, arc, p.speed_mps, {});
         ASSERT_EQ(first.status, solver::PointStatus::solved) << roll_deg;
         EXPECT_GT(first.radius_m, p.radius_m) << roll_deg;
+    }
+}
+
+}  // namespace
+}  // namespace steadyturn
+
+namespace steadyturn {
+namespace {
+
+// Gentle right-hand turns, at less than 1° of roll: Newton on (φ, δ), which
+// closes the scan's bracket, can step across upright onto the mirror turn
+// (the same V and R at −φ, −δ on a symmetric bike); that is not the trim of a
+// right-hand target. The trim stays on the target's side: φ > 0, and `point`
+// gives its V and R back (1e-9, as the cross-command test). References: the
+// trims before the Newton closure (regula falsi in φ), 0.6776° and 0.7919°.
+TEST(Trim, GentleTurnsStayOnTheTargetsSide) {
+    for (const auto& [speed_kmh, radius_m, roll_deg] :
+         {std::tuple{20.0, 300.0, 0.677630021372904}, std::tuple{35.0, 800.0, 0.791899564495036}}) {
+        TrimTarget target;
+        target.speed_mps = speed_kmh / 3.6;
+        target.radius_m = radius_m;
+        const auto t = solver::trim(default_bike(), target);
+        ASSERT_EQ(t.status, TrimStatus::trimmed) << t.reason;
+        EXPECT_NEAR(t.point.roll_rad, test::deg(roll_deg), 1e-9) << speed_kmh << " km/h on " << radius_m << " m";
+        const solver::PointResult back = solver::solve_point(default_bike(), t.point.roll_rad, t.point.steer_rad);
+        ASSERT_EQ(back.status, solver::PointStatus::solved);
+        EXPECT_NEAR(back.speed_mps / target.speed_mps.value() - 1.0, 0.0, 1e-9);
+        EXPECT_NEAR(back.radius_m / radius_m - 1.0, 0.0, 1e-9);
     }
 }
 
