@@ -57,6 +57,15 @@ public:
     // is solved, last() is it with its derivatives (empty if they do not
     // exist).
     PointResult solve(double roll_rad, double steer_rad) {
+        // Cold, the answer at (φ, δ) is a function of (φ, δ) alone
+        // (solve_point is deterministic): one met before is not solved again.
+        if (!warm_) {
+            for (const ColdAnswer& a : cold_answers_) {
+                if (a.roll_rad != roll_rad || a.steer_rad != steer_rad) continue;
+                if (a.point.status == PointStatus::solved) remember(a.point);
+                return a.point;
+            }
+        }
         PointResult p;
         if (warm_ && last_) {
             const Eigen::Vector2d step(roll_rad - last_->point.roll_rad, steer_rad - last_->point.steer_rad);
@@ -67,6 +76,7 @@ public:
             p = solve_point(v_, roll_rad, steer_rad, trial_options_);
         }
         ++solves_;
+        if (!warm_) cold_answers_.push_back({roll_rad, steer_rad, p});
         // A failed trial keeps the last turn: the next trial (a shorter
         // step) is predicted from it.
         if (p.status != PointStatus::solved) {
@@ -95,6 +105,11 @@ private:
     int solves_ = 0;
     std::optional<PointResult> failed_;
     std::optional<Turn> last_;
+    struct ColdAnswer {
+        double roll_rad, steer_rad;
+        PointResult point;
+    };
+    std::vector<ColdAnswer> cold_answers_;
 };
 
 // MODEL.md §10, point-mass limit: tan φ → V²/(g R) for a large radius.
