@@ -6,6 +6,7 @@
 #include <vector>
 #include <stdexcept>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "solver/arc_point.hpp"
 #include "solver/turn_sensitivity.hpp"
 #include "vehicle/rider_pose.hpp"
@@ -410,7 +411,12 @@ std::optional<PointResult> close_bracket_by_newton(const vehicle::Vehicle& v, do
 // it), as rolls below the first solved one whose arc never reaches V* are
 // passed over. Roots closer than one scan step on one turn, or where a
 // pair of turns appears between two rolls, are not resolved.
-TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& options) {
+TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target, const TrimOptions& given) {
+    // The scan's turns skip the relative-equilibrium check (MODEL.md §12),
+    // which decides nothing here; the trim gets it (the same function of the
+    // same solution, as the speed point's regula falsi does).
+    TrimOptions options = given;
+    options.point.relative_equilibrium_check = false;
     const double speed = *target.speed_mps, radius = *target.radius_m;
     const double sense = target.left ? -1.0 : 1.0;
     int solves = 0, iterations = 0;
@@ -461,7 +467,12 @@ TrimResult trim_speed_radius(const vehicle::Vehicle& v, const TrimTarget& target
                 }
                 if (p && (!best || std::abs(p->roll_rad) < std::abs(best->roll_rad))) best = p;
             }
-            if (best) return finish(target, TrimStatus::trimmed, *best, iterations, solves);
+            if (best) {
+                if (given.point.relative_equilibrium_check) {
+                    best->check_relative_equilibrium = dynamics::relative_equilibrium_check(v, *best);
+                }
+                return finish(target, TrimStatus::trimmed, *best, iterations, solves);
+            }
             if (e_hi.front() <= 0.0) return finish(target, TrimStatus::not_converged, t_hi.first, iterations, solves);
         }
         lo = hi;
