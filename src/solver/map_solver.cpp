@@ -56,7 +56,11 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
         }
         return;
     }
-    PrincipalArc arc(v, roll, options.point.arc);
+    // Speed rows need the low-speed side of the arc only down to the row's
+    // lowest speed (the same points, bit for bit: ArcOptions).
+    ArcOptions arc_options = options.point.arc;
+    if (grid.axis == MapAxis::speed) arc_options.speed_low_side_as_needed = true;
+    PrincipalArc arc(v, roll, arc_options);
     equilibrium::State predicted;
     // Speed rows: the speed Newton's (x, δ) start and its inverse Jacobian.
     ArcVector predicted_turn;

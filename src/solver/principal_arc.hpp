@@ -115,6 +115,15 @@ struct ArcOptions {
     // limit stop it. For listing the other roots of a (φ, δ)
     // (solver/root_listing.hpp), never for the reported turn.
     bool stop_at_ends = true;
+    // cover_speed: trace the low-speed side only until a node is slower than
+    // the speed asked for (or that side ends), not to its end. With
+    // stop_at_ends the speed falls strictly along that side away from the
+    // seed (a node as fast as the one before ends it), so the nodes left
+    // untraced are all slower and cannot hold the first crossing: the speed
+    // point is the same bit for bit, only its residual count changes. For
+    // the trim's scan (solver/trim.cpp) and roll × speed maps
+    // (solver/map_solver.cpp).
+    bool speed_low_side_as_needed = false;
 };
 
 struct ArcNode {
@@ -152,9 +161,9 @@ public:
     // Traces (if not done) until the arc has passed `steer_rad` or ended;
     // returns the residual evaluations this took (Jacobians count as one).
     int cover_steer(double steer_rad);
-    // Traces the low-speed side until a node is slower than `speed_mps` (or
-    // it ends), then the high-speed side until a node is faster than
-    // `speed_mps` or the arc ends.
+    // Traces the whole low-speed side (with speed_low_side_as_needed: until
+    // a node is slower than `speed_mps`), then the high-speed side until a
+    // node is faster than `speed_mps` or the arc ends.
     int cover_speed(double speed_mps);
     // Traces both ways until the trace stops (with stop_at_ends false: past
     // the ends, up to the limits of ArcOptions).
