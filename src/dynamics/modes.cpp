@@ -86,10 +86,13 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     const StateVector scale = state_scales(m);
     const StateLayout& L = m.layout;
     const double p = m.vehicle->wheelbase_m;
+    // Once: eigenvectors() builds the whole complex matrix on every call.
+    const Eigen::EigenSolver<SystemMatrix>::EigenvectorsType vectors = es.eigenvectors();
+    out.modes.reserve(n);
     for (int i = 0; i < n; ++i) {
         Mode mode;
         mode.eigenvalue = es.eigenvalues()[i];
-        const ComplexStateVector vec = es.eigenvectors().col(i);
+        const ComplexStateVector vec = vectors.col(i);
         mode.shape = scale.cast<Complex>().cwiseProduct(vec);
         mode.shape /= mode.shape.norm();
         const Complex s = mode.eigenvalue;
