@@ -14,7 +14,6 @@
 // Joint forces do no work on the partial velocities and never appear.
 // Templated on the scalar, no I/O.
 
-#include <memory>
 #include <optional>
 
 #include "dynamics/motion.hpp"
@@ -37,13 +36,14 @@ template <class S>
 using DynState = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMaxStateSize, 1>;
 
 // The dynamic model: a vehicle, a control and the inputs held at their trim
-// values (MODEL.md §12). It refers to the vehicle, which must outlive it; a
-// vehicle with a rider block is held as its own copy with the rider posed
-// and merged into the rear frame (MODEL.md §11: the pose of the steady
-// turn, fixed), which `vehicle` then points to.
+// values (MODEL.md §12). It refers to the vehicle, which must outlive it.
+// The equations read the rear frame from `rear_frame`, never from the
+// vehicle: with a rider block it is the rear frame with the rider posed and
+// merged (MODEL.md §11: the pose of the steady turn, fixed). Only that body
+// is held, not a copy of the whole vehicle (a model is made per map point).
 struct Model {
     const vehicle::Vehicle* vehicle = nullptr;
-    std::shared_ptr<const vehicle::Vehicle> posed_vehicle;  // set only with a rider block
+    vehicle::RigidBody rear_frame;  // rear frame and posed rider, one rigid body
     Control control = Control::free;
     StateLayout layout;
     double steer_torque_Nm = 0.0;   // τ, held (free control)
@@ -200,7 +200,7 @@ bool kinematics_into(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
     auto get = [&](Component c, double otherwise) { return L.has(c) ? x[L.at(c)] : S(otherwise); };
     const S roll = x[L.at(kRoll)];
     const S steer = get(kSteer, m.locked_steer_rad);
-    std::optional<Pose<S>> pose = pose_at<S>(*m.vehicle, roll, steer, m.pitch_guess_rad);
+    std::optional<Pose<S>> pose = pose_at<S>(*m.vehicle, m.rear_frame, roll, steer, m.pitch_guess_rad);
     if (!pose) return false;
     k.pose = *pose;
     k.partials = partial_velocities(k.pose);
@@ -333,7 +333,7 @@ Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
     const Vec3<S> aero = -half_rho * v.aero.drag_area_m2 * airspeed * air -
                          half_rho * v.aero.lift_area_m2 * airspeed * airspeed * z_down;
 
-    forces[0] = {kRearFrameCentre, Vec3<S>(v.rear_frame.mass_kg * (g * z_down - a.rear_frame_centre))};
+    forces[0] = {kRearFrameCentre, Vec3<S>(m.rear_frame.mass_kg * (g * z_down - a.rear_frame_centre))};
     forces[1] = {kFrontFrameCentre, Vec3<S>(v.front_frame.mass_kg * (g * z_down - a.front_frame_centre))};
     forces[2] = {kRearCentre, Vec3<S>(v.rear_wheel.mass_kg * (g * z_down - a.rear_centre))};
     forces[3] = {kFrontCentre, Vec3<S>(v.front_wheel.mass_kg * (g * z_down - a.front_centre))};

@@ -118,8 +118,10 @@ WheelGeometry<T> wheel(const Vec3<T>& centre, const Vec3<T>& axis, const tyre::T
 
 // The pose at (φ, δ, μ), μ given: MODEL.md §3 steps 1–3 and 5, with the
 // translation that puts the rear contact at the origin (step 4's T).
+// `rear_frame` is the rear-frame body the dynamics use (the rider merged).
 template <class T>
-Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const T& roll, const T& steer, const T& pitch) {
+Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const vehicle::RigidBody& rear_frame, const T& roll, const T& steer,
+                      const T& pitch) {
     using namespace pose_detail;
     Pose<T> p;
     p.roll = roll;
@@ -150,11 +152,11 @@ Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const T& roll, const T& steer, 
     p.rear = wheel(Vec3<T>(rear_centre_untranslated + translation), rear_axis, rear_shape);
     p.front = wheel(front_point(Eigen::Vector3d(v.wheelbase_m, 0.0, -front_shape.outer_radius_m)),
                     Vec3<T>(p.front_rotation.col(1)), front_shape);
-    p.rear_frame_centre = rear_point(v.rear_frame.centre_m);
+    p.rear_frame_centre = rear_point(rear_frame.centre_m);
     p.front_frame_centre = front_point(v.front_frame.centre_m);
     p.centre_of_pressure = rear_point(v.aero.centre_of_pressure_m);
     p.rear_frame_inertia =
-        p.rear_rotation * v.rear_frame.inertia_kgm2.template cast<T>() * p.rear_rotation.transpose();
+        p.rear_rotation * rear_frame.inertia_kgm2.template cast<T>() * p.rear_rotation.transpose();
     p.front_frame_inertia =
         p.front_rotation * v.front_frame.inertia_kgm2.template cast<T>() * p.front_rotation.transpose();
     return p;
@@ -164,25 +166,26 @@ Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const T& roll, const T& steer, 
 // `pitch_guess_rad` (a steady turn's own pitch starts it at the root), or
 // empty when there is none.
 template <class T>
-std::optional<Pose<T>> pose_at(const vehicle::Vehicle& v, const T& roll, const T& steer,
-                               double pitch_guess_rad = 0.0) {
+std::optional<Pose<T>> pose_at(const vehicle::Vehicle& v, const vehicle::RigidBody& rear_frame, const T& roll,
+                               const T& steer, double pitch_guess_rad = 0.0) {
     const std::optional<double> root = vehicle::pitch_root(v, value_of(roll), value_of(steer), pitch_guess_rad);
     if (!root) return std::nullopt;
     // In double the root is used as the search left it, |h| ≤ 1e-14 m (μ
     // within ~1e-14 rad), the pitch every steady-turn solve uses; only a
     // differentiable T needs the implicit step below.
-    if constexpr (!DualNumber<T>) return pose_at_pitch<T>(v, roll, steer, T(*root));
+    if constexpr (!DualNumber<T>) return pose_at_pitch<T>(v, rear_frame, roll, steer, T(*root));
     // Contact height h(μ) at the values of (φ, δ), and ∂h/∂μ by AutoDiff.
     using Dual1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
     const Dual1 mu(*root, 1, 0);
-    const Pose<Dual1> at_root = pose_at_pitch<Dual1>(v, Dual1(value_of(roll)), Dual1(value_of(steer)), mu);
+    const Pose<Dual1> at_root =
+        pose_at_pitch<Dual1>(v, rear_frame, Dual1(value_of(roll)), Dual1(value_of(steer)), mu);
     const Dual1 height = at_root.front.contact.z() - at_root.rear.contact.z();
     const double dh_dmu = height.derivatives()[0];
     // One Newton step in T: polishes the value and carries dμ/d(φ, δ) = −h_(φ,δ)/h_μ.
     const T pitch_guess = T(*root);
-    const Pose<T> guess = pose_at_pitch<T>(v, roll, steer, pitch_guess);
+    const Pose<T> guess = pose_at_pitch<T>(v, rear_frame, roll, steer, pitch_guess);
     const T h = guess.front.contact.z() - guess.rear.contact.z();
-    return pose_at_pitch<T>(v, roll, steer, T(pitch_guess - h / dh_dmu));
+    return pose_at_pitch<T>(v, rear_frame, roll, steer, T(pitch_guess - h / dh_dmu));
 }
 
 }  // namespace steadyturn::dynamics

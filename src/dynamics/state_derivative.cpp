@@ -162,12 +162,9 @@ Model make_model_unchecked(const vehicle::Vehicle& v, Control control, double st
                            double drive_torque_Nm, double locked_steer_rad, double rider_inside) {
     Model m;
     m.vehicle = &v;
-    if (v.rider) {
-        // MODEL.md §11: the equations read the rear frame alone; give them
-        // the rear frame with the posed rider, one rigid body.
-        m.posed_vehicle = std::make_shared<const vehicle::Vehicle>(vehicle::with_rider_merged(v, rider_inside));
-        m.vehicle = m.posed_vehicle.get();
-    }
+    // MODEL.md §11: the equations read the rear frame alone; give them the
+    // rear frame with the posed rider, one rigid body.
+    m.rear_frame = vehicle::rear_frame_body(v, rider_inside);
     m.control = control;
     m.layout = state_layout(*m.vehicle, control);
     m.steer_torque_Nm = steer_torque_Nm;
@@ -238,7 +235,7 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
     const vehicle::Vehicle& v = *m.vehicle;
     const Pose<double>& p = k.pose;
     const double g = v.gravity_mps2;
-    const std::array<double, 4> mass{v.rear_frame.mass_kg, v.front_frame.mass_kg, v.rear_wheel.mass_kg,
+    const std::array<double, 4> mass{m.rear_frame.mass_kg, v.front_frame.mass_kg, v.rear_wheel.mass_kg,
                                      v.front_wheel.mass_kg};
     const std::array<int, 4> centre{kRearFrameCentre, kFrontFrameCentre, kRearCentre, kFrontCentre};
     const std::array<const Vec3<double>*, 4> acc{&a.rear_frame_centre, &a.front_frame_centre, &a.rear_centre,
@@ -321,7 +318,7 @@ bool kinematics_by_coordinates(const Model& m, const StateVector& x, const DynSt
     lift.at[1] = L.has(kSteer) ? L.at(kSteer) : -1;
     const DualQ roll(x[L.at(kRoll)], 2, 0);
     const DualQ steer = L.has(kSteer) ? DualQ(x[L.at(kSteer)], 2, 1) : DualQ(m.locked_steer_rad);
-    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, roll, steer, m.pitch_guess_rad);
+    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, m.rear_frame, roll, steer, m.pitch_guess_rad);
     if (!pose) return false;
     k.pose = lift(*pose);
     for (int j = 0; j < kSpeedCount; ++j) {

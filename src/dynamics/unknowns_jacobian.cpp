@@ -48,7 +48,7 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
         Mat3<double> inertia;
     };
     const std::array<Body, 4> bodies{{
-        {kRearFrameCentre, kOmegaRearFrame, v.rear_frame.mass_kg, p.rear_frame_inertia},
+        {kRearFrameCentre, kOmegaRearFrame, m.rear_frame.mass_kg, p.rear_frame_inertia},
         {kFrontFrameCentre, kOmegaFrontFrame, v.front_frame.mass_kg, p.front_frame_inertia},
         {kRearCentre, kOmegaRearWheel, v.rear_wheel.mass_kg, eom_detail::wheel_inertia(v.rear_wheel, p.rear.axis)},
         {kFrontCentre, kOmegaFrontWheel, v.front_wheel.mass_kg,
