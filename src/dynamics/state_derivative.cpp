@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "dynamics/unknowns_jacobian.hpp"
+#include "dynamics/unknowns_lu.hpp"
 
 namespace steadyturn::dynamics {
 namespace {
@@ -34,10 +35,8 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
 struct LoadSolve {
     Kinematics<double> kinematics;
     Unknowns<double> z;
-    // Partial pivoting: the matrix is the mass matrix bordered by the
-    // contact rows, well conditioned wherever the pitch root exists; a
-    // singular one shows as a non-finite step below.
-    Eigen::PartialPivLU<LoadMatrix> lu;
+    // A singular Jacobian shows as a non-finite step below.
+    UnknownsLU lu;
     int iterations = 0;
 };
 
@@ -72,7 +71,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
     Unknowns<double> r;
     LoadMatrix J;
     equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-    solve.lu.compute(J);
+    solve.lu.compute(m, J);
     const bool linear = loads_enter_linearly(*m.vehicle);
     for (int it = 0; it < kMaxLoadIterations; ++it) {
         const Unknowns<double> step = -solve.lu.solve(r);
@@ -85,7 +84,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
         if (load_step <= kLoadStepTolerance * weight_N) {
             if (jacobian_at_solution) {
                 equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-                solve.lu.compute(J);
+                solve.lu.compute(m, J);
             }
             return true;
         }
@@ -93,7 +92,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
             // The static share can be far off: one fresh Jacobian makes the
             // chord steps contract fast.
             equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-            solve.lu.compute(J);
+            solve.lu.compute(m, J);
         } else {
             r = equations<double>(m, solve.kinematics, solve.z);
         }
