@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -317,6 +318,22 @@ int best_match(const Mode& mode, const Spectrum& other, const std::vector<int>& 
     return best;
 }
 
+namespace {
+
+// `name`, or, when a mode of `s` holds it already, `name` with the first
+// free suffix _2, _3, ...: one mode per name (a pair counting once).
+std::string unused_name(const Spectrum& s, const std::string& name) {
+    if (generic(name)) return name;
+    auto held = [&](const std::string& n) {
+        return std::any_of(s.modes.begin(), s.modes.end(), [&](const Mode& m) { return m.name == n; });
+    };
+    std::string candidate = name;
+    for (int k = 2; held(candidate); ++k) candidate = name + "_" + std::to_string(k);
+    return candidate;
+}
+
+}  // namespace
+
 void carry_names(const Spectrum& previous, Spectrum& current) {
     const std::vector<int> old_reps = representatives(previous);
     const std::vector<int> new_reps = representatives(current);
@@ -337,11 +354,13 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
         if (best >= 0 && generic(current.modes[best].name)) name_pair(current, best, previous.modes[o].name);
     }
     // More modes than before (a pair split into two real roots): each extra
-    // takes the name of the previous mode it matches best.
+    // takes the name of the previous mode it matches best, with a suffix
+    // when a mode holds that name already (the root matched one to one
+    // keeps it: weave and weave_2).
     for (int c : new_reps) {
         if (new_done[c]) continue;
         const int best = best_match(current.modes[c], previous, old_reps);
-        if (best >= 0) name_pair(current, c, previous.modes[best].name);
+        if (best >= 0) name_pair(current, c, unused_name(current, previous.modes[best].name));
     }
     // A generic name follows the kind of the mode it lands on.
     for (Mode& mode : current.modes) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/stability.hpp"
 #include "support/files.hpp"
@@ -72,6 +73,34 @@ TEST_P(ModeTracking, WeaveIsContinuousAndIndependentOfTheStep) {
     for (std::size_t k = 0; k < jumps.size(); ++k) {
         EXPECT_LT(jumps[k], 3.0 * mean) << "weave jumps between " << 5.0 + 0.1 * k << " and " << 5.1 + 0.1 * k << " m/s";
     }
+}
+
+// A pair that splits into two real roots leaves one name per mode: the root
+// matched one to one keeps the name, the extra one takes it with "_2"
+// (docs/stability.md). The benchmark's weave is a pair above 0.684 m/s and
+// two real roots below (Meijaard et al. 2007 Table 2; MODEL.md §12): named
+// by the rules at 1 m/s, followed to 0.5 m/s.
+TEST(ModeNames, SplitPairLeavesOneNamePerMode) {
+    const vehicle::Vehicle bike = test::benchmark_bicycle();
+    auto spectrum_at = [&](double speed_mps) {
+        const dynamics::RelativeEquilibrium eq = dynamics::straight_running(bike, speed_mps, dynamics::Control::free);
+        return dynamics::spectrum(eq.model, eq.state);
+    };
+    const dynamics::Spectrum above = spectrum_at(1.0);
+    const dynamics::Mode* pair = dynamics::find_mode(above, "weave");
+    ASSERT_NE(pair, nullptr);
+    ASSERT_NE(pair->eigenvalue.imag(), 0.0);
+    dynamics::Spectrum below = spectrum_at(0.5);
+    dynamics::carry_names(above, below);
+    std::vector<std::string> weave_roots;
+    for (const dynamics::Mode& m : below.modes) {
+        if (m.name.rfind("weave", 0) != 0) continue;
+        EXPECT_EQ(m.eigenvalue.imag(), 0.0) << m.name;
+        EXPECT_GT(m.eigenvalue.real(), 0.0) << m.name;  // both branches unstable at 0.5 m/s (Table 2)
+        weave_roots.push_back(m.name);
+    }
+    std::sort(weave_roots.begin(), weave_roots.end());
+    EXPECT_EQ(weave_roots, (std::vector<std::string>{"weave", "weave_2"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Loci, ModeTracking,
