@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -47,6 +48,15 @@ StateVector state_scales(const Model& m) {
 }
 
 bool oscillatory(const Mode& mode) { return mode.eigenvalue.imag() != 0.0; }
+
+// Upright on a left/right symmetric vehicle the in-plane modes (forward
+// speed, spins) decouple exactly from the lateral ones (roll, steer, yaw,
+// sideslip, lagged slips): the lateral components of their unit shapes are
+// round-off, 1e-17–1e-20 on the GSX-R1000 at 5 m/s, and q = |δ̂/φ̂| is then a
+// ratio of round-off that picked `castor` at random between two in-plane
+// roots. Below this squared lateral share (components below 1e-10, a
+// million times a unit vector's round-off) a mode is in plane.
+constexpr double kRoundOffShare = 1e-20;
 
 // One entry per real mode or per pair (the member with Im s > 0).
 std::vector<int> representatives(const Spectrum& s) {
@@ -149,8 +159,9 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
             named[neutral] = true;
         }
     }
-    // Speed mode: forward speed and spins dominate (slipping or lossy models).
-    auto longitudinal_share = [&](const Mode& mode) {
+    // Squared parts of a shape along the motion (forward speed, spins) and
+    // across it (everything else).
+    auto parts = [&](const Mode& mode) {
         double along = 0.0, across = 0.0;
         for (int c = 0; c < kComponentCount; ++c) {
             const Component comp = static_cast<Component>(c);
@@ -162,7 +173,18 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
                 across += a * a;
             }
         }
+        return std::pair{along, across};
+    };
+    // Speed mode: forward speed and spins dominate (slipping or lossy models).
+    auto longitudinal_share = [&](const Mode& mode) {
+        const auto [along, across] = parts(mode);
         return along / (along + across);
+    };
+    // In plane: the part across the motion is round-off, so q is a ratio of
+    // round-off and the mode is none of the lateral modes.
+    auto in_plane = [&](const Mode& mode) {
+        const auto [along, across] = parts(mode);
+        return across < kRoundOffShare * (along + across);
     };
     // Share of the lagged slips in a shape: tyre-lag modes are not the weave.
     auto lag_share = [&](const Mode& mode) {
@@ -183,7 +205,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     for (bool need_roll_lead : {true, false}) {
         for (int i : reps) {
             const Mode& mode = out.modes[i];
-            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5) continue;
+            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5 || in_plane(mode)) continue;
             if (need_roll_lead && !roll_led(mode)) continue;
             if (weave < 0 || mode.frequency_Hz < out.modes[weave].frequency_Hz) weave = i;
         }
@@ -201,7 +223,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         if (named[i]) continue;
         const Mode& mode = out.modes[i];
         if (oscillatory(mode)) {
-            if (mode.steer_roll_ratio > kSteerDominated &&
+            if (!in_plane(mode) && mode.steer_roll_ratio > kSteerDominated &&
                 (wobble < 0 || mode.steer_roll_ratio > out.modes[wobble].steer_roll_ratio)) {
                 wobble = i;
             }
@@ -222,7 +244,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         named[speed] = true;
     }
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(out.modes[i])) continue;
         if (out.modes[i].steer_roll_ratio > kSteerDominated &&
             (castor < 0 || out.modes[i].steer_roll_ratio > out.modes[castor].steer_roll_ratio)) {
             castor = i;
@@ -234,7 +256,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     }
     int capsize = -1;
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(out.modes[i])) continue;
         if (capsize < 0 || std::abs(out.modes[i].eigenvalue) < std::abs(out.modes[capsize].eigenvalue)) capsize = i;
     }
     if (capsize >= 0) {

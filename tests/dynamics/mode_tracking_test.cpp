@@ -103,6 +103,23 @@ TEST(ModeNames, SplitPairLeavesOneNamePerMode) {
     EXPECT_EQ(weave_roots, (std::vector<std::string>{"weave", "weave_2"}));
 }
 
+// Upright, the in-plane roots (forward speed, spins) decouple exactly from
+// roll and steer, so their q is a ratio of round-off (components ~1e-17):
+// they are never the castor, which MODEL.md §12 defines by its steer-to-roll
+// ratio. On the GSX-R1000 at 5 m/s two such roots (−927 and −1021 s⁻¹) had
+// q of 100–600 by round-off and one of them took the name.
+TEST(ModeNames, InPlaneRootsAreNeverCastor) {
+    const vehicle::Vehicle bike = io::load_vehicle_file(test::source_path("params/sel2004-gsxr1000.yaml")).vehicle;
+    const dynamics::RelativeEquilibrium eq = dynamics::straight_running(bike, 5.0, dynamics::Control::free);
+    const dynamics::Spectrum s = dynamics::spectrum(eq.model, eq.state);
+    const dynamics::Mode* castor = dynamics::find_mode(s, "castor");
+    ASSERT_NE(castor, nullptr);
+    const dynamics::StateLayout& L = eq.model.layout;
+    // Lateral, and steer-dominated as its name says (q > 6).
+    EXPECT_GT(std::abs(castor->shape[L.at(dynamics::kSteer)]), 1e-3);
+    EXPECT_GT(castor->steer_roll_ratio, dynamics::kSteerDominated);
+}
+
 INSTANTIATE_TEST_SUITE_P(Loci, ModeTracking,
                          ::testing::Values(LocusCase{"DefaultBikeAt45", "params/sport-touring-650.yaml", 45.0},
                                            LocusCase{"Gsxr1000Upright", "params/sel2004-gsxr1000.yaml", 0.0}),
