@@ -159,33 +159,27 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
             named[neutral] = true;
         }
     }
-    // Squared parts of a shape along the motion (forward speed, spins) and
-    // across it (everything else).
-    auto parts = [&](const Mode& mode) {
-        double along = 0.0, across = 0.0;
+    // Squared parts of each mode's shape along the motion (forward speed,
+    // spins) and across it (everything else), once per mode.
+    std::vector<std::pair<double, double>> parts(out.modes.size());
+    for (std::size_t i = 0; i < out.modes.size(); ++i) {
+        auto& [along, across] = parts[i];
         for (int c = 0; c < kComponentCount; ++c) {
             const Component comp = static_cast<Component>(c);
             if (!L.has(comp)) continue;
-            const double a = std::abs(mode.shape[L.at(comp)]);
+            const double a = std::abs(out.modes[i].shape[L.at(comp)]);
             if (comp == kForwardState || comp == kRearSpinState || comp == kFrontSpinState) {
                 along += a * a;
             } else {
                 across += a * a;
             }
         }
-        return std::pair{along, across};
-    };
+    }
     // Speed mode: forward speed and spins dominate (slipping or lossy models).
-    auto longitudinal_share = [&](const Mode& mode) {
-        const auto [along, across] = parts(mode);
-        return along / (along + across);
-    };
+    auto longitudinal_share = [&](int i) { return parts[i].first / (parts[i].first + parts[i].second); };
     // In plane: the part across the motion is round-off, so q is a ratio of
     // round-off and the mode is none of the lateral modes.
-    auto in_plane = [&](const Mode& mode) {
-        const auto [along, across] = parts(mode);
-        return across < kRoundOffShare * (along + across);
-    };
+    auto in_plane = [&](int i) { return parts[i].second < kRoundOffShare * (parts[i].first + parts[i].second); };
     // Share of the lagged slips in a shape: tyre-lag modes are not the weave.
     auto lag_share = [&](const Mode& mode) {
         double lag = 0.0;
@@ -205,7 +199,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     for (bool need_roll_lead : {true, false}) {
         for (int i : reps) {
             const Mode& mode = out.modes[i];
-            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5 || in_plane(mode)) continue;
+            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5 || in_plane(i)) continue;
             if (need_roll_lead && !roll_led(mode)) continue;
             if (weave < 0 || mode.frequency_Hz < out.modes[weave].frequency_Hz) weave = i;
         }
@@ -223,13 +217,13 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         if (named[i]) continue;
         const Mode& mode = out.modes[i];
         if (oscillatory(mode)) {
-            if (!in_plane(mode) && mode.steer_roll_ratio > kSteerDominated &&
+            if (!in_plane(i) && mode.steer_roll_ratio > kSteerDominated &&
                 (wobble < 0 || mode.steer_roll_ratio > out.modes[wobble].steer_roll_ratio)) {
                 wobble = i;
             }
             continue;
         }
-        const double share = longitudinal_share(mode);
+        const double share = longitudinal_share(i);
         if (share > speed_share) {
             speed_share = share;
             speed = i;
@@ -244,7 +238,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         named[speed] = true;
     }
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i]) || in_plane(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(i)) continue;
         if (out.modes[i].steer_roll_ratio > kSteerDominated &&
             (castor < 0 || out.modes[i].steer_roll_ratio > out.modes[castor].steer_roll_ratio)) {
             castor = i;
@@ -256,7 +250,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     }
     int capsize = -1;
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i]) || in_plane(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(i)) continue;
         if (capsize < 0 || std::abs(out.modes[i].eigenvalue) < std::abs(out.modes[capsize].eigenvalue)) capsize = i;
     }
     if (capsize >= 0) {
