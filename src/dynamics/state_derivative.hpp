@@ -4,9 +4,9 @@
 //
 // Each evaluation solves the 15 equations of dynamics/equations_of_motion.hpp
 // for the speed rates and the loads N_r, N_f, S, F: Newton's method with the
-// Jacobian by forward AutoDiff (one step when every load enters linearly, a
-// few for the Magic Formula). A differentiates through that solve, the pitch
-// root and the dependent speeds by the implicit-function theorem.
+// Jacobian of unknowns_jacobian.hpp factorised by unknowns_lu.hpp (one step
+// when every load enters linearly, a few for the Magic Formula). A: through
+// that solve, the pitch root and the dependent speeds by implicit functions.
 
 #include <array>
 #include <optional>
