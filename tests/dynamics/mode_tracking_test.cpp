@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/stability.hpp"
 #include "support/files.hpp"
@@ -72,6 +73,51 @@ TEST_P(ModeTracking, WeaveIsContinuousAndIndependentOfTheStep) {
     for (std::size_t k = 0; k < jumps.size(); ++k) {
         EXPECT_LT(jumps[k], 3.0 * mean) << "weave jumps between " << 5.0 + 0.1 * k << " and " << 5.1 + 0.1 * k << " m/s";
     }
+}
+
+// A pair that splits into two real roots leaves one name per mode: the root
+// matched one to one keeps the name, the extra one takes it with "_2"
+// (docs/stability.md). The benchmark's weave is a pair above 0.684 m/s and
+// two real roots below (Meijaard et al. 2007 Table 2; MODEL.md §12): named
+// by the rules at 1 m/s, followed to 0.5 m/s.
+TEST(ModeNames, SplitPairLeavesOneNamePerMode) {
+    const vehicle::Vehicle bike = test::benchmark_bicycle();
+    auto spectrum_at = [&](double speed_mps) {
+        const dynamics::RelativeEquilibrium eq = dynamics::straight_running(bike, speed_mps, dynamics::Control::free);
+        return dynamics::spectrum(eq.model, eq.state);
+    };
+    const dynamics::Spectrum above = spectrum_at(1.0);
+    const dynamics::Mode* pair = dynamics::find_mode(above, "weave");
+    ASSERT_NE(pair, nullptr);
+    ASSERT_NE(pair->eigenvalue.imag(), 0.0);
+    dynamics::Spectrum below = spectrum_at(0.5);
+    dynamics::carry_names(above, below);
+    std::vector<std::string> weave_roots;
+    for (const dynamics::Mode& m : below.modes) {
+        if (m.name.rfind("weave", 0) != 0) continue;
+        EXPECT_EQ(m.eigenvalue.imag(), 0.0) << m.name;
+        EXPECT_GT(m.eigenvalue.real(), 0.0) << m.name;  // both branches unstable at 0.5 m/s (Table 2)
+        weave_roots.push_back(m.name);
+    }
+    std::sort(weave_roots.begin(), weave_roots.end());
+    EXPECT_EQ(weave_roots, (std::vector<std::string>{"weave", "weave_2"}));
+}
+
+// Upright, the in-plane roots (forward speed, spins) decouple exactly from
+// roll and steer, so their q is a ratio of round-off (components ~1e-17):
+// they are never the castor, which MODEL.md §12 defines by its steer-to-roll
+// ratio. On the GSX-R1000 at 5 m/s two such roots (−927 and −1021 s⁻¹) had
+// q of 100–600 by round-off and one of them took the name.
+TEST(ModeNames, InPlaneRootsAreNeverCastor) {
+    const vehicle::Vehicle bike = io::load_vehicle_file(test::source_path("params/sel2004-gsxr1000.yaml")).vehicle;
+    const dynamics::RelativeEquilibrium eq = dynamics::straight_running(bike, 5.0, dynamics::Control::free);
+    const dynamics::Spectrum s = dynamics::spectrum(eq.model, eq.state);
+    const dynamics::Mode* castor = dynamics::find_mode(s, "castor");
+    ASSERT_NE(castor, nullptr);
+    const dynamics::StateLayout& L = eq.model.layout;
+    // Lateral, and steer-dominated as its name says (q > 6).
+    EXPECT_GT(std::abs(castor->shape[L.at(dynamics::kSteer)]), 1e-3);
+    EXPECT_GT(castor->steer_roll_ratio, dynamics::kSteerDominated);
 }
 
 INSTANTIATE_TEST_SUITE_P(Loci, ModeTracking,
