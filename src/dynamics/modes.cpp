@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -47,6 +49,15 @@ StateVector state_scales(const Model& m) {
 
 bool oscillatory(const Mode& mode) { return mode.eigenvalue.imag() != 0.0; }
 
+// Upright on a left/right symmetric vehicle the in-plane modes (forward
+// speed, spins) decouple exactly from the lateral ones (roll, steer, yaw,
+// sideslip, lagged slips): the lateral components of their unit shapes are
+// round-off, 1e-17–1e-20 on the GSX-R1000 at 5 m/s, and q = |δ̂/φ̂| is then a
+// ratio of round-off that picked `castor` at random between two in-plane
+// roots. Below this squared lateral share (components below 1e-10, a
+// million times a unit vector's round-off) a mode is in plane.
+constexpr double kRoundOffShare = 1e-20;
+
 // One entry per real mode or per pair (the member with Im s > 0).
 std::vector<int> representatives(const Spectrum& s) {
     std::vector<int> out;
@@ -86,10 +97,13 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     const StateVector scale = state_scales(m);
     const StateLayout& L = m.layout;
     const double p = m.vehicle->wheelbase_m;
+    // Once: eigenvectors() builds the whole complex matrix on every call.
+    const Eigen::EigenSolver<SystemMatrix>::EigenvectorsType vectors = es.eigenvectors();
+    out.modes.reserve(n);
     for (int i = 0; i < n; ++i) {
         Mode mode;
         mode.eigenvalue = es.eigenvalues()[i];
-        const ComplexStateVector vec = es.eigenvectors().col(i);
+        const ComplexStateVector vec = vectors.col(i);
         mode.shape = scale.cast<Complex>().cwiseProduct(vec);
         mode.shape /= mode.shape.norm();
         const Complex s = mode.eigenvalue;
@@ -145,21 +159,27 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
             named[neutral] = true;
         }
     }
-    // Speed mode: forward speed and spins dominate (slipping or lossy models).
-    auto longitudinal_share = [&](const Mode& mode) {
-        double along = 0.0, across = 0.0;
+    // Squared parts of each mode's shape along the motion (forward speed,
+    // spins) and across it (everything else), once per mode.
+    std::vector<std::pair<double, double>> parts(out.modes.size());
+    for (std::size_t i = 0; i < out.modes.size(); ++i) {
+        auto& [along, across] = parts[i];
         for (int c = 0; c < kComponentCount; ++c) {
             const Component comp = static_cast<Component>(c);
             if (!L.has(comp)) continue;
-            const double a = std::abs(mode.shape[L.at(comp)]);
+            const double a = std::abs(out.modes[i].shape[L.at(comp)]);
             if (comp == kForwardState || comp == kRearSpinState || comp == kFrontSpinState) {
                 along += a * a;
             } else {
                 across += a * a;
             }
         }
-        return along / (along + across);
-    };
+    }
+    // Speed mode: forward speed and spins dominate (slipping or lossy models).
+    auto longitudinal_share = [&](int i) { return parts[i].first / (parts[i].first + parts[i].second); };
+    // In plane: the part across the motion is round-off, so q is a ratio of
+    // round-off and the mode is none of the lateral modes.
+    auto in_plane = [&](int i) { return parts[i].second < kRoundOffShare * (parts[i].first + parts[i].second); };
     // Share of the lagged slips in a shape: tyre-lag modes are not the weave.
     auto lag_share = [&](const Mode& mode) {
         double lag = 0.0;
@@ -179,7 +199,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     for (bool need_roll_lead : {true, false}) {
         for (int i : reps) {
             const Mode& mode = out.modes[i];
-            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5) continue;
+            if (named[i] || !oscillatory(mode) || lag_share(mode) >= 0.5 || in_plane(i)) continue;
             if (need_roll_lead && !roll_led(mode)) continue;
             if (weave < 0 || mode.frequency_Hz < out.modes[weave].frequency_Hz) weave = i;
         }
@@ -197,13 +217,13 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         if (named[i]) continue;
         const Mode& mode = out.modes[i];
         if (oscillatory(mode)) {
-            if (mode.steer_roll_ratio > kSteerDominated &&
+            if (!in_plane(i) && mode.steer_roll_ratio > kSteerDominated &&
                 (wobble < 0 || mode.steer_roll_ratio > out.modes[wobble].steer_roll_ratio)) {
                 wobble = i;
             }
             continue;
         }
-        const double share = longitudinal_share(mode);
+        const double share = longitudinal_share(i);
         if (share > speed_share) {
             speed_share = share;
             speed = i;
@@ -218,7 +238,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
         named[speed] = true;
     }
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(i)) continue;
         if (out.modes[i].steer_roll_ratio > kSteerDominated &&
             (castor < 0 || out.modes[i].steer_roll_ratio > out.modes[castor].steer_roll_ratio)) {
             castor = i;
@@ -230,7 +250,7 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     }
     int capsize = -1;
     for (int i : reps) {
-        if (named[i] || oscillatory(out.modes[i])) continue;
+        if (named[i] || oscillatory(out.modes[i]) || in_plane(i)) continue;
         if (capsize < 0 || std::abs(out.modes[i].eigenvalue) < std::abs(out.modes[capsize].eigenvalue)) capsize = i;
     }
     if (capsize >= 0) {
@@ -314,6 +334,22 @@ int best_match(const Mode& mode, const Spectrum& other, const std::vector<int>& 
     return best;
 }
 
+namespace {
+
+// `name`, or, when a mode of `s` holds it already, `name` with the first
+// free suffix _2, _3, ...: one mode per name (a pair counting once).
+std::string unused_name(const Spectrum& s, const std::string& name) {
+    if (generic(name)) return name;
+    auto held = [&](const std::string& n) {
+        return std::any_of(s.modes.begin(), s.modes.end(), [&](const Mode& m) { return m.name == n; });
+    };
+    std::string candidate = name;
+    for (int k = 2; held(candidate); ++k) candidate = name + "_" + std::to_string(k);
+    return candidate;
+}
+
+}  // namespace
+
 void carry_names(const Spectrum& previous, Spectrum& current) {
     const std::vector<int> old_reps = representatives(previous);
     const std::vector<int> new_reps = representatives(current);
@@ -334,11 +370,13 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
         if (best >= 0 && generic(current.modes[best].name)) name_pair(current, best, previous.modes[o].name);
     }
     // More modes than before (a pair split into two real roots): each extra
-    // takes the name of the previous mode it matches best.
+    // takes the name of the previous mode it matches best, with a suffix
+    // when a mode holds that name already (the root matched one to one
+    // keeps it: weave and weave_2).
     for (int c : new_reps) {
         if (new_done[c]) continue;
         const int best = best_match(current.modes[c], previous, old_reps);
-        if (best >= 0) name_pair(current, c, previous.modes[best].name);
+        if (best >= 0) name_pair(current, c, unused_name(current, previous.modes[best].name));
     }
     // A generic name follows the kind of the mode it lands on.
     for (Mode& mode : current.modes) {

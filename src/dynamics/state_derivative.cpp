@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "dynamics/unknowns_jacobian.hpp"
+#include "dynamics/unknowns_lu.hpp"
 
 namespace steadyturn::dynamics {
 namespace {
@@ -34,10 +35,8 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
 struct LoadSolve {
     Kinematics<double> kinematics;
     Unknowns<double> z;
-    // Partial pivoting: the matrix is the mass matrix bordered by the
-    // contact rows, well conditioned wherever the pitch root exists; a
-    // singular one shows as a non-finite step below.
-    Eigen::PartialPivLU<LoadMatrix> lu;
+    // A singular Jacobian shows as a non-finite step below.
+    UnknownsLU lu;
     int iterations = 0;
 };
 
@@ -72,7 +71,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
     Unknowns<double> r;
     LoadMatrix J;
     equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-    solve.lu.compute(J);
+    solve.lu.compute(m, J);
     const bool linear = loads_enter_linearly(*m.vehicle);
     for (int it = 0; it < kMaxLoadIterations; ++it) {
         const Unknowns<double> step = -solve.lu.solve(r);
@@ -85,7 +84,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
         if (load_step <= kLoadStepTolerance * weight_N) {
             if (jacobian_at_solution) {
                 equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-                solve.lu.compute(J);
+                solve.lu.compute(m, J);
             }
             return true;
         }
@@ -93,7 +92,7 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
             // The static share can be far off: one fresh Jacobian makes the
             // chord steps contract fast.
             equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
-            solve.lu.compute(J);
+            solve.lu.compute(m, J);
         } else {
             r = equations<double>(m, solve.kinematics, solve.z);
         }
@@ -162,12 +161,9 @@ Model make_model_unchecked(const vehicle::Vehicle& v, Control control, double st
                            double drive_torque_Nm, double locked_steer_rad, double rider_inside) {
     Model m;
     m.vehicle = &v;
-    if (v.rider) {
-        // MODEL.md §11: the equations read the rear frame alone; give them
-        // the rear frame with the posed rider, one rigid body.
-        m.posed_vehicle = std::make_shared<const vehicle::Vehicle>(vehicle::with_rider_merged(v, rider_inside));
-        m.vehicle = m.posed_vehicle.get();
-    }
+    // MODEL.md §11: the equations read the rear frame alone; give them the
+    // rear frame with the posed rider, one rigid body.
+    m.rear_frame = vehicle::rear_frame_body(v, rider_inside);
     m.control = control;
     m.layout = state_layout(*m.vehicle, control);
     m.steer_torque_Nm = steer_torque_Nm;
@@ -238,7 +234,7 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
     const vehicle::Vehicle& v = *m.vehicle;
     const Pose<double>& p = k.pose;
     const double g = v.gravity_mps2;
-    const std::array<double, 4> mass{v.rear_frame.mass_kg, v.front_frame.mass_kg, v.rear_wheel.mass_kg,
+    const std::array<double, 4> mass{m.rear_frame.mass_kg, v.front_frame.mass_kg, v.rear_wheel.mass_kg,
                                      v.front_wheel.mass_kg};
     const std::array<int, 4> centre{kRearFrameCentre, kFrontFrameCentre, kRearCentre, kFrontCentre};
     const std::array<const Vec3<double>*, 4> acc{&a.rear_frame_centre, &a.front_frame_centre, &a.rear_centre,
@@ -321,7 +317,7 @@ bool kinematics_by_coordinates(const Model& m, const StateVector& x, const DynSt
     lift.at[1] = L.has(kSteer) ? L.at(kSteer) : -1;
     const DualQ roll(x[L.at(kRoll)], 2, 0);
     const DualQ steer = L.has(kSteer) ? DualQ(x[L.at(kSteer)], 2, 1) : DualQ(m.locked_steer_rad);
-    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, roll, steer, m.pitch_guess_rad);
+    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, m.rear_frame, roll, steer, m.pitch_guess_rad);
     if (!pose) return false;
     k.pose = lift(*pose);
     for (int j = 0; j < kSpeedCount; ++j) {
