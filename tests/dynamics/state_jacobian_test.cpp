@@ -67,6 +67,7 @@ double expect_same_state_jacobian(const vehicle::Vehicle& v, Control control) {
 }
 
 using test::default_bike;
+using test::default_bike_on_linear_tyres;
 
 TEST(StateJacobian, RigidTyresBenchmark) {
     const double free = expect_same_state_jacobian(test::benchmark_bicycle(), Control::free);
@@ -82,17 +83,7 @@ TEST(StateJacobian, MagicFormulaDefaultBike) {
 }
 
 TEST(StateJacobian, LinearTyresDefaultBike) {
-    vehicle::Vehicle v = default_bike();
-    for (vehicle::Wheel* w : {&v.rear_wheel, &v.front_wheel}) {
-        w->tyre.kind = tyre::TyreModelKind::linear;
-        w->tyre.linear = {};
-        w->tyre.linear.slip_stiffness_per_rad = 12.0;
-        w->tyre.linear.camber_stiffness_per_rad = 1.1;
-        w->tyre.linear.kappa_stiffness = 15.0;
-        w->tyre.linear.pneumatic_trail_m = 0.03;
-        w->tyre.linear.twisting_m_per_rad = 0.01;
-        w->tyre.linear.relaxation_length_m = 0.2;
-    }
+    const vehicle::Vehicle v = default_bike_on_linear_tyres();
     const double free = expect_same_state_jacobian(v, Control::free);
     std::printf("default bike, linear tyres: worst row-relative |ΔA| %.2e (free)\n", free);
 }
