@@ -49,6 +49,31 @@ StateVector state_scales(const Model& m) {
 
 bool oscillatory(const Mode& mode) { return mode.eigenvalue.imag() != 0.0; }
 
+using ComplexSystemMatrix =
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStateSize, kMaxStateSize>;
+
+template <class Matrix>
+bool eigen_decomposition_as(const SystemMatrix& A, ComplexStateVector& values, ComplexSystemMatrix& vectors) {
+    const Eigen::EigenSolver<Matrix> es(Matrix(A), true);
+    if (es.info() != Eigen::Success) return false;
+    values = es.eigenvalues();
+    // Once: eigenvectors() builds the whole complex matrix on every call.
+    vectors = es.eigenvectors();
+    return true;
+}
+
+// Eigenvalues and eigenvectors of A; false when the QR iteration fails.
+// Fixed-capacity matrices throughout (no heap allocation per point); the
+// full layout (slipping tyres with lag, free control: every map point of
+// the default bike) on a matrix of fixed size, which Eigen's Hessenberg and
+// Schur steps run faster on.
+bool eigen_decomposition(const SystemMatrix& A, ComplexStateVector& values, ComplexSystemMatrix& vectors) {
+    if (A.rows() == kMaxStateSize) {
+        return eigen_decomposition_as<Eigen::Matrix<double, kMaxStateSize, kMaxStateSize>>(A, values, vectors);
+    }
+    return eigen_decomposition_as<SystemMatrix>(A, values, vectors);
+}
+
 // Upright on a left/right symmetric vehicle the in-plane modes (forward
 // speed, spins) decouple exactly from the lateral ones (roll, steer, yaw,
 // sideslip, lagged slips): the lateral components of their unit shapes are
@@ -91,18 +116,16 @@ Spectrum spectrum(const Model& m, const StateVector& x, const LoadGuess* guess) 
     if (!linearise(m, x, rate, A, &speeds, guess)) return out;
     const int n = m.layout.size;
     out.trace = A.trace();
-    // Fixed-capacity matrices throughout: no heap allocation per point.
-    const Eigen::EigenSolver<SystemMatrix> es(A, true);
-    if (es.info() != Eigen::Success) return out;
+    ComplexStateVector values;
+    ComplexSystemMatrix vectors;
+    if (!eigen_decomposition(A, values, vectors)) return out;
     const StateVector scale = state_scales(m);
     const StateLayout& L = m.layout;
     const double p = m.vehicle->wheelbase_m;
-    // Once: eigenvectors() builds the whole complex matrix on every call.
-    const Eigen::EigenSolver<SystemMatrix>::EigenvectorsType vectors = es.eigenvectors();
     out.modes.reserve(n);
     for (int i = 0; i < n; ++i) {
         Mode mode;
-        mode.eigenvalue = es.eigenvalues()[i];
+        mode.eigenvalue = values[i];
         const ComplexStateVector vec = vectors.col(i);
         mode.shape = scale.cast<Complex>().cwiseProduct(vec);
         mode.shape /= mode.shape.norm();
