@@ -19,7 +19,7 @@ target_link_libraries(steadyturn_model PRIVATE NLopt::nlopt)
 # anonymous namespaces must differ between the files of a library (a clash
 # is a "redefinition" error naming both).
 set(STEADYTURN_HEAVY_MODEL_SOURCES
-  dynamics/state_derivative.cpp dynamics/modes.cpp dynamics/unknowns_jacobian.cpp
+  dynamics/state_derivative.cpp dynamics/linearise.cpp dynamics/modes.cpp dynamics/unknowns_jacobian.cpp
   dynamics/relative_equilibrium.cpp equilibrium/tyre_law_derivatives.cpp equilibrium/residual.cpp
   solver/principal_arc.cpp solver/derived_channels.cpp solver/fit.cpp solver/trim.cpp
   solver/point_steps.cpp solver/fixed_point.cpp solver/point_solver.cpp)

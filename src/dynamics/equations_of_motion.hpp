@@ -12,7 +12,9 @@
 // rigid tyre the constraint forces of rolling without slip, for a slipping
 // tyre the values of its force law at the lagged slip and the current load.
 // Joint forces do no work on the partial velocities and never appear.
-// Templated on the scalar, no I/O.
+// Templated on the scalar, no I/O: S for the speeds and what follows from
+// them, P for the pose and partial velocities (S or double, as in
+// dynamics/motion.hpp), the unknowns z in S or double (constants).
 
 #include <optional>
 
@@ -69,11 +71,11 @@ S relaxation_length(const tyre::Tyre& t, const S& load_N, const S& camber_rad, c
 }
 
 // Everything that follows from the state alone.
-template <class S>
+template <class S, class P = S>
 struct Kinematics {
-    Pose<S> pose;
+    Pose<P> pose;
     Speeds<S> speeds;
-    PartialVelocities<S> partials;
+    PartialVelocities<P> partials;
     Velocities<S> velocity;
     std::array<S, 2> slip;          // λ = −atan2(v_c, u_c) at the crown centre K
     std::array<S, 2> force_slip;    // λ′ when the tyre lags, else λ
@@ -115,8 +117,8 @@ const WheelGeometry<S>& wheel_of(const Pose<S>& p, int wheel) {
 // rigid rear and r, ω_s,f for a rigid front (rolling without slip). Returns
 // the speeds with those filled in; the linear constraint system is solved in
 // double and made differentiable by one implicit-function step.
-template <class S>
-Speeds<S> dependent_speeds(const Model& m, const Pose<S>& p, const PartialVelocities<S>& partials,
+template <class S, class P>
+Speeds<S> dependent_speeds(const Model& m, const Pose<P>& p, const PartialVelocities<P>& partials,
                            Speeds<S> s) {
     constexpr int kMax = 5;
     std::array<int, kMax> unknown{};
@@ -133,8 +135,8 @@ Speeds<S> dependent_speeds(const Model& m, const Pose<S>& p, const PartialVeloci
         unknown[n++] = kFrontSpin;
     }
     // Constraint g(s) = G s: Ṗ_f·ẑ = 0; v_m·c = v_m·n = 0 of each rigid tyre.
-    auto constraints = [&](const Velocities<S>& v) {
-        Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMax, 1> g(n);
+    auto constraints = [&](const Velocities<P>& v) {
+        Eigen::Matrix<P, Eigen::Dynamic, 1, 0, kMax, 1> g(n);
         int i = 0;
         g[i++] = v[kFrontContactRate].z();
         if (rigid_rear) {
@@ -149,7 +151,7 @@ Speeds<S> dependent_speeds(const Model& m, const Pose<S>& p, const PartialVeloci
     };
     for (int j = 0; j < n; ++j) s[unknown[j]] = S(0.0);
     // g is linear in the speeds: g(s) = Σ_k s_k g(partial k).
-    std::array<Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMax, 1>, kSpeedCount> per_speed;
+    std::array<Eigen::Matrix<P, Eigen::Dynamic, 1, 0, kMax, 1>, kSpeedCount> per_speed;
     for (int k = 0; k < kSpeedCount; ++k) per_speed[k] = constraints(partials[k]);
     auto constraint_at = [&](const Speeds<S>& speeds) {
         Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMax, 1> g = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, kMax, 1>::Zero(n);
@@ -173,8 +175,8 @@ Speeds<S> dependent_speeds(const Model& m, const Pose<S>& p, const PartialVeloci
 }
 
 // Ḣ = I α + ω × I ω of a rigid body (Euler), I in the yaw-free axes.
-template <class S>
-Vec3<S> frame_torque(const Mat3<S>& inertia, const Vec3<S>& omega, const Vec3<S>& alpha) {
+template <class P, class S>
+Vec3<S> frame_torque(const Mat3<P>& inertia, const Vec3<S>& omega, const Vec3<S>& alpha) {
     return inertia * alpha + omega.cross(Vec3<S>(inertia * omega));
 }
 
@@ -187,8 +189,8 @@ Mat3<S> wheel_inertia(const vehicle::Wheel& w, const Vec3<S>& axis) {
 
 }  // namespace eom_detail
 
-template <class S>
-void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S>& k);
+template <class S, class P>
+void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S, P>& k);
 
 // The kinematics at state x (laid out as m.layout) into k; false when the
 // pitch root does not exist. (In place: Kinematics holds the nine partial
@@ -211,8 +213,8 @@ bool kinematics_into(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
 // The rest of the kinematics at state x when k.pose and k.partials are set
 // already (they depend on (φ, δ) only): the speeds, dependent ones solved,
 // the velocities and the slips.
-template <class S>
-void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S>& k) {
+template <class S, class P>
+void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S, P>& k) {
     using std::abs;
     const StateLayout& L = m.layout;
     auto get = [&](Component c, double otherwise) { return L.has(c) ? x[L.at(c)] : S(otherwise); };
@@ -230,7 +232,7 @@ void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S>& k
     const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
     const std::array<Component, 2> lag{kRearLag, kFrontLag};
     for (int i = 0; i < 2; ++i) {
-        const WheelGeometry<S>& w = eom_detail::wheel_of(k.pose, i);
+        const WheelGeometry<P>& w = eom_detail::wheel_of(k.pose, i);
         if (is_rigid(eom_detail::tyre_of(m, i))) {
             k.slip[i] = k.force_slip[i] = k.kappa[i] = S(0.0);
             k.contact_speed[i] = tyre::abs_of(S(k.velocity[crown[i]].dot(w.heading)));
@@ -264,29 +266,30 @@ struct TyreLoad {
 
 // `law` (optional): the tyre law at this wheel's lagged slip, camber, load
 // and κ, when the caller has it already; else it is evaluated here.
-template <class S>
-TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z, int i,
+template <class S, class P, class Z>
+TyreLoad<S> tyre_load(const Model& m, const Kinematics<S, P>& k, const Unknowns<Z>& z, int i,
                       const tyre::TyreForces<S>* given_law = nullptr) {
     const tyre::Tyre& t = eom_detail::tyre_of(m, i);
     const vehicle::Wheel& wheel = i == 0 ? m.vehicle->rear_wheel : m.vehicle->front_wheel;
-    const WheelGeometry<S>& w = eom_detail::wheel_of(k.pose, i);
-    const S load = z[i == 0 ? kLoadRear : kLoadFront];
-    const S longitudinal = z[i == 0 ? kLongitudinalRear : kLongitudinalFront];
-    const S lateral = z[i == 0 ? kLateralRear : kLateralFront];
+    const WheelGeometry<P>& w = eom_detail::wheel_of(k.pose, i);
+    const Z& load = z[i == 0 ? kLoadRear : kLoadFront];
+    const Z& longitudinal = z[i == 0 ? kLongitudinalRear : kLongitudinalFront];
+    const Z& lateral = z[i == 0 ? kLateralRear : kLateralFront];
     TyreLoad<S> out;
     S aligning = S(0.0);
     out.law_longitudinal = out.law_lateral = S(0.0);
     if (!is_rigid(t)) {
         const tyre::TyreForces<S> law =
-            given_law != nullptr ? *given_law : tyre::tyre_forces<S>(t, k.force_slip[i], w.camber, load, k.kappa[i]);
+            given_law != nullptr ? *given_law
+                                 : tyre::tyre_forces<S>(t, k.force_slip[i], S(w.camber), S(load), k.kappa[i]);
         aligning = law.Mz_Nm;
         out.law_longitudinal = law.Fx_N;
         out.law_lateral = law.Fy_N;
     }
-    const Vec3<S> z_down = Vec3<S>::UnitZ();
+    const Eigen::Vector3d z_down = Eigen::Vector3d::UnitZ();
     out.force = longitudinal * w.heading + lateral * w.lateral - load * z_down;
     const double spin_sign = tyre::sgn(k.speeds[i == 0 ? kRearSpin : kFrontSpin]);
-    out.moment = aligning * z_down - (wheel.rolling_resistance * spin_sign) * load * w.rolling_radius * w.axis;
+    out.moment = aligning * z_down - S((wheel.rolling_resistance * spin_sign) * load * w.rolling_radius) * w.axis;
     return out;
 }
 
@@ -296,15 +299,15 @@ TyreLoad<S> tyre_load(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
 // v_m·ċ vanishes because v_m = 0 at a state that satisfies the constraints)
 // or its force law (S − S_law, F − F_law). `laws` (optional): both tyres'
 // laws at z's loads (rear, front), when the caller has them already.
-template <class S>
-Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z,
+template <class S, class P, class Z>
+Unknowns<S> equations(const Model& m, const Kinematics<S, P>& k, const Unknowns<Z>& z,
                       const std::array<tyre::TyreForces<S>, 2>* laws = nullptr) {
     const vehicle::Vehicle& v = *m.vehicle;
-    const Pose<S>& p = k.pose;
+    const Pose<P>& p = k.pose;
     const Velocities<S>& vel = k.velocity;
-    const Speeds<S> rates = z.template head<kSpeedCount>();
+    const Speeds<Z> rates = z.template head<kSpeedCount>();
     const Accelerations<S> a = accelerations(p, k.speeds, vel, rates);
-    const Vec3<S> z_down = Vec3<S>::UnitZ();
+    const Eigen::Vector3d z_down = Eigen::Vector3d::UnitZ();
     const double g = v.gravity_mps2;
 
     // Net load on each body: force at a point (by its velocity index) and a
@@ -331,7 +334,7 @@ Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
     const S airspeed = value_of(air.squaredNorm()) > 0.0 ? S(sqrt(S(air.squaredNorm()))) : S(0.0);
     const double half_rho = 0.5 * v.aero.air_density_kgpm3;
     const Vec3<S> aero = -half_rho * v.aero.drag_area_m2 * airspeed * air -
-                         half_rho * v.aero.lift_area_m2 * airspeed * airspeed * z_down;
+                         S(half_rho * v.aero.lift_area_m2 * airspeed * airspeed) * z_down;
 
     forces[0] = {kRearFrameCentre, Vec3<S>(m.rear_frame.mass_kg * (g * z_down - a.rear_frame_centre))};
     forces[1] = {kFrontFrameCentre, Vec3<S>(v.front_frame.mass_kg * (g * z_down - a.front_frame_centre))};
@@ -345,8 +348,8 @@ Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
     // Held inputs (MODEL.md §12): T_d between rear frame and rear wheel (on
     // the wheel −T_d w_r, MODEL.md §1), τ between rear and front frames about s.
     const double tau = m.control == Control::free ? m.steer_torque_Nm : 0.0;
-    const Vec3<S> drive = m.drive_torque_Nm * p.rear.axis;
-    const Vec3<S> steer = tau * p.steer_axis;
+    const Vec3<P> drive = m.drive_torque_Nm * p.rear.axis;
+    const Vec3<P> steer = tau * p.steer_axis;
     moments[0] = {kOmegaRearFrame,
                   Vec3<S>(drive - steer - frame_torque(p.rear_frame_inertia, vel[kOmegaRearFrame], a.alpha_rear_frame))};
     moments[1] = {kOmegaFrontFrame,
@@ -361,20 +364,20 @@ Unknowns<S> equations(const Model& m, const Kinematics<S>& k, const Unknowns<S>&
 
     Unknowns<S> e;
     for (int speed = 0; speed < kSpeedCount; ++speed) {
-        const Velocities<S>& partial = k.partials[speed];
+        const Velocities<P>& partial = k.partials[speed];
         S sum = S(0.0);
         for (int i = 0; i < force_count; ++i) sum += partial[forces[i].point].dot(forces[i].force);
         for (const Moment& mo : moments) sum += partial[mo.body].dot(mo.moment);
         e[speed] = sum;
     }
-    if (m.control == Control::fixed) e[kSteerRate] = rates[kSteerRate];
-    e[kLoadRear] = rates[kHeightRate];
+    if (m.control == Control::fixed) e[kSteerRate] = S(rates[kSteerRate]);
+    e[kLoadRear] = S(rates[kHeightRate]);
     e[kLoadFront] = a.front_contact.z();
     const std::array<const TyreLoad<S>*, 2> loads{&rear_tyre, &front_tyre};
     const std::array<const Vec3<S>*, 2> material_rate{&a.rear_material_rate, &a.front_material_rate};
     for (int i = 0; i < 2; ++i) {
         const int row = i == 0 ? kLongitudinalRear : kLongitudinalFront;
-        const WheelGeometry<S>& w = eom_detail::wheel_of(p, i);
+        const WheelGeometry<P>& w = eom_detail::wheel_of(p, i);
         if (is_rigid(eom_detail::tyre_of(m, i))) {
             e[row] = material_rate[i]->dot(w.heading);
             e[row + 1] = material_rate[i]->dot(w.lateral);

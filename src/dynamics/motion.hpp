@@ -12,6 +12,12 @@
 // Translation: the rear contact P_r moves at (u, v, ḣ); the rear wheel centre
 // W_r = P_r − (r − t) e_r (t ẑ is constant), so v_W = (u, v, ḣ) − (r − t) ė_r;
 // every other frame point follows its frame's rotation.
+//
+// Two scalars: P for the pose and the partial velocities (functions of φ, δ
+// alone), S for the speeds and everything that depends on them; P is S or
+// double. So the speed and lag directions of A can be differentiated with
+// the pose as plain doubles (dynamics/linearise.cpp): a product pose × speed
+// then costs one multiplication per direction.
 
 #include <array>
 
@@ -39,30 +45,32 @@ using Speeds = Eigen::Matrix<T, kSpeedCount, 1>;
 // moves with ẇ, ẅ: e = N/c with N = ẑ − σ w, c = √(1 − σ²), σ = w·ẑ.
 //   ė = N'/c − N c'/c²,  ë = N''/c − 2 N' c'/c² − N c''/c² + 2 N c'²/c³,
 //   c' = −σ σ'/c,  c'' = −(σ'² + σ σ'')/c − σ² σ'²/c³.
-template <class T>
-Vec3<T> down_rate(const Vec3<T>& w, const Vec3<T>& w_dot) {
+template <class P, class S>
+Vec3<S> down_rate(const Vec3<P>& w, const Vec3<S>& w_dot) {
     using std::sqrt;
-    const Vec3<T> z = Vec3<T>::UnitZ();
-    const T sigma = w.z(), sigma_dot = w_dot.z();
-    const T c = sqrt(T(1.0) - sigma * sigma);
-    const T c_dot = -sigma * sigma_dot / c;
-    const Vec3<T> n = z - sigma * w;
-    const Vec3<T> n_dot = -sigma_dot * w - sigma * w_dot;
-    return n_dot / c - n * (c_dot / (c * c));
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const P sigma = w.z();
+    const S sigma_dot = w_dot.z();
+    const P c = sqrt(P(1.0) - sigma * sigma);
+    const S c_dot = -sigma * sigma_dot / c;
+    const Vec3<P> n = z - sigma * w;
+    const Vec3<S> n_dot = -(sigma_dot * w) - sigma * w_dot;
+    return n_dot / c - n * S(c_dot / (c * c));
 }
 
-template <class T>
-Vec3<T> down_acceleration(const Vec3<T>& w, const Vec3<T>& w_dot, const Vec3<T>& w_ddot) {
+template <class P, class S>
+Vec3<S> down_acceleration(const Vec3<P>& w, const Vec3<S>& w_dot, const Vec3<S>& w_ddot) {
     using std::sqrt;
-    const Vec3<T> z = Vec3<T>::UnitZ();
-    const T sigma = w.z(), s1 = w_dot.z(), s2 = w_ddot.z();
-    const T c = sqrt(T(1.0) - sigma * sigma);
-    const T c1 = -sigma * s1 / c;
-    const T c2 = -(s1 * s1 + sigma * s2) / c - sigma * sigma * s1 * s1 / (c * c * c);
-    const Vec3<T> n = z - sigma * w;
-    const Vec3<T> n1 = -s1 * w - sigma * w_dot;
-    const Vec3<T> n2 = -s2 * w - T(2.0) * s1 * w_dot - sigma * w_ddot;
-    return n2 / c - n1 * (T(2.0) * c1 / (c * c)) - n * (c2 / (c * c)) + n * (T(2.0) * c1 * c1 / (c * c * c));
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const P sigma = w.z();
+    const S s1 = w_dot.z(), s2 = w_ddot.z();
+    const P c = sqrt(P(1.0) - sigma * sigma);
+    const S c1 = -sigma * s1 / c;
+    const S c2 = -(s1 * s1 + sigma * s2) / c - sigma * sigma * s1 * s1 / (c * c * c);
+    const Vec3<P> n = z - sigma * w;
+    const Vec3<S> n1 = -(s1 * w) - sigma * w_dot;
+    const Vec3<S> n2 = -(s2 * w) - 2.0 * s1 * w_dot - sigma * w_ddot;
+    return n2 / c - n1 * S(2.0 * c1 / (c * c)) - n * S(c2 / (c * c)) + n * S(2.0 * c1 * c1 / (c * c * c));
 }
 
 // Velocities of everything the loads act on, indexed so that the velocity at
@@ -134,18 +142,18 @@ PartialVelocities<T> partial_velocities(const Pose<T>& p) {
 }
 
 // Σ_k s_k (partial k): the velocities at speeds s.
-template <class T>
-Velocities<T> combine(const PartialVelocities<T>& partials, const Speeds<T>& s) {
-    Velocities<T> out;
+template <class P, class S>
+Velocities<S> combine(const PartialVelocities<P>& partials, const Speeds<S>& s) {
+    Velocities<S> out;
     for (int i = 0; i < kVelocityCount; ++i) {
-        out[i] = Vec3<T>::Zero();
+        out[i] = Vec3<S>::Zero();
         for (int k = 0; k < kSpeedCount; ++k) out[i] += s[k] * partials[k][i];
     }
     return out;
 }
 
 // Inertial accelerations (components in the yaw-free frame) for speeds s and
-// their rates s_dot.
+// their rates s_dot (scalar R: S, or double when the rates are constants).
 template <class T>
 struct Accelerations {
     Vec3<T> alpha_rear_frame, alpha_front_frame, alpha_rear_wheel, alpha_front_wheel;
@@ -154,52 +162,52 @@ struct Accelerations {
     Vec3<T> rear_material_rate, front_material_rate;  // d/dt of the material contact velocity
 };
 
-template <class T>
-Accelerations<T> accelerations(const Pose<T>& p, const Speeds<T>& s, const Velocities<T>& v,
-                               const Speeds<T>& s_dot) {
-    const Vec3<T> z = Vec3<T>::UnitZ();
-    const Vec3<T> x = Vec3<T>::UnitX();
-    Accelerations<T> a;
+template <class P, class S, class R>
+Accelerations<S> accelerations(const Pose<P>& p, const Speeds<S>& s, const Velocities<S>& v,
+                               const Speeds<R>& s_dot) {
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+    Accelerations<S> a;
     // The axis x̂ of φ̇ turns with r ẑ; the axis Rx(φ) ŷ of μ̇ with r ẑ + φ̇ x̂;
     // s and w_r are fixed in the rear frame, w_f in the front frame.
-    const Vec3<T> roll_axis_rate = s[kYawRate] * z.cross(x);
-    const Vec3<T> pitch_axis_rate = (s[kYawRate] * z + s[kRollRate] * x).cross(p.pitch_axis);
+    const Vec3<S> roll_axis_rate = s[kYawRate] * z.cross(x);
+    const Vec3<S> pitch_axis_rate = Vec3<S>(s[kYawRate] * z + s[kRollRate] * x).cross(p.pitch_axis);
     a.alpha_rear_frame = s_dot[kYawRate] * z + s_dot[kRollRate] * x + s[kRollRate] * roll_axis_rate +
                          s_dot[kPitchRate] * p.pitch_axis + s[kPitchRate] * pitch_axis_rate;
     a.alpha_front_frame = a.alpha_rear_frame + s_dot[kSteerRate] * p.steer_axis +
-                          s[kSteerRate] * v[kOmegaRearFrame].cross(p.steer_axis);
+                          s[kSteerRate] * Vec3<S>(v[kOmegaRearFrame].cross(p.steer_axis));
     a.alpha_rear_wheel = a.alpha_rear_frame + s_dot[kRearSpin] * p.rear.axis + s[kRearSpin] * v[kRearAxisRate];
     a.alpha_front_wheel = a.alpha_front_frame + s_dot[kFrontSpin] * p.front.axis + s[kFrontSpin] * v[kFrontAxisRate];
 
-    const Vec3<T> rear_axis_acc = a.alpha_rear_frame.cross(p.rear.axis) + v[kOmegaRearFrame].cross(v[kRearAxisRate]);
-    const Vec3<T> front_axis_acc =
+    const Vec3<S> rear_axis_acc = a.alpha_rear_frame.cross(p.rear.axis) + v[kOmegaRearFrame].cross(v[kRearAxisRate]);
+    const Vec3<S> front_axis_acc =
         a.alpha_front_frame.cross(p.front.axis) + v[kOmegaFrontFrame].cross(v[kFrontAxisRate]);
-    const Vec3<T> rear_down_acc = down_acceleration(p.rear.axis, v[kRearAxisRate], rear_axis_acc);
-    const Vec3<T> front_down_acc = down_acceleration(p.front.axis, v[kFrontAxisRate], front_axis_acc);
+    const Vec3<S> rear_down_acc = down_acceleration(p.rear.axis, v[kRearAxisRate], rear_axis_acc);
+    const Vec3<S> front_down_acc = down_acceleration(p.front.axis, v[kFrontAxisRate], front_axis_acc);
 
     // P_r's velocity (u, v, ḣ) has yaw-frame components: its inertial rate
     // adds r ẑ × (u, v, ḣ).
-    const Vec3<T> rear_contact_acc =
-        Vec3<T>(s_dot[kForward], s_dot[kSideways], s_dot[kHeightRate]) + s[kYawRate] * z.cross(v[kRearContactRate]);
+    const Vec3<S> rear_contact_acc = Vec3<R>(s_dot[kForward], s_dot[kSideways], s_dot[kHeightRate]) +
+                                     s[kYawRate] * Vec3<S>(z.cross(v[kRearContactRate]));
     a.rear_centre = rear_contact_acc - (p.rear.outer_radius_m - p.rear.crown_radius_m) * rear_down_acc;
-    auto frame_point = [](const Vec3<T>& origin_acc, const Vec3<T>& alpha, const Vec3<T>& omega,
-                          const Vec3<T>& r) -> Vec3<T> {
-        return origin_acc + alpha.cross(r) + omega.cross(omega.cross(r));
+    auto frame_point = [](const Vec3<S>& origin_acc, const Vec3<S>& alpha, const Vec3<S>& omega,
+                          const Vec3<P>& r) -> Vec3<S> {
+        return origin_acc + alpha.cross(r) + omega.cross(Vec3<S>(omega.cross(r)));
     };
-    const Vec3<T> steer_point_acc =
-        frame_point(a.rear_centre, a.alpha_rear_frame, v[kOmegaRearFrame], Vec3<T>(p.steer_point - p.rear.centre));
+    const Vec3<S> steer_point_acc =
+        frame_point(a.rear_centre, a.alpha_rear_frame, v[kOmegaRearFrame], Vec3<P>(p.steer_point - p.rear.centre));
     a.rear_frame_centre = frame_point(a.rear_centre, a.alpha_rear_frame, v[kOmegaRearFrame],
-                                      Vec3<T>(p.rear_frame_centre - p.rear.centre));
+                                      Vec3<P>(p.rear_frame_centre - p.rear.centre));
     a.front_centre = frame_point(steer_point_acc, a.alpha_front_frame, v[kOmegaFrontFrame],
-                                 Vec3<T>(p.front.centre - p.steer_point));
+                                 Vec3<P>(p.front.centre - p.steer_point));
     a.front_frame_centre = frame_point(steer_point_acc, a.alpha_front_frame, v[kOmegaFrontFrame],
-                                       Vec3<T>(p.front_frame_centre - p.steer_point));
+                                       Vec3<P>(p.front_frame_centre - p.steer_point));
     a.front_contact = a.front_centre + (p.front.outer_radius_m - p.front.crown_radius_m) * front_down_acc;
     // d/dt [v_W + ω_w × (P − W)] with P moving over the wheel: Ṗ − Ẇ = (r − t) ė.
-    a.rear_material_rate = a.rear_centre + a.alpha_rear_wheel.cross(Vec3<T>(p.rear.contact - p.rear.centre)) +
-                           v[kOmegaRearWheel].cross(Vec3<T>(v[kRearContactRate] - v[kRearCentre]));
-    a.front_material_rate = a.front_centre + a.alpha_front_wheel.cross(Vec3<T>(p.front.contact - p.front.centre)) +
-                            v[kOmegaFrontWheel].cross(Vec3<T>(v[kFrontContactRate] - v[kFrontCentre]));
+    a.rear_material_rate = a.rear_centre + a.alpha_rear_wheel.cross(Vec3<P>(p.rear.contact - p.rear.centre)) +
+                           v[kOmegaRearWheel].cross(Vec3<S>(v[kRearContactRate] - v[kRearCentre]));
+    a.front_material_rate = a.front_centre + a.alpha_front_wheel.cross(Vec3<P>(p.front.contact - p.front.centre)) +
+                            v[kOmegaFrontWheel].cross(Vec3<S>(v[kFrontContactRate] - v[kFrontCentre]));
     return a;
 }
 

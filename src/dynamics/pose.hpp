@@ -28,11 +28,12 @@ struct WheelGeometry {
     T rolling_radius;  // ρ = r − t + t cos γ
     double outer_radius_m = 0.0, crown_radius_m = 0.0;
 
-    template <class S>
-    WheelGeometry<S> cast() const {
-        return {centre.template cast<S>(), axis.template cast<S>(), down.template cast<S>(),
-                contact.template cast<S>(), heading.template cast<S>(), lateral.template cast<S>(),
-                S(camber), S(rolling_radius), outer_radius_m, crown_radius_m};
+    // The same wheel with every scalar mapped by f (T → S).
+    template <class S, class F>
+    WheelGeometry<S> mapped(const F& f) const {
+        return {centre.unaryExpr(f), axis.unaryExpr(f), down.unaryExpr(f), contact.unaryExpr(f),
+                heading.unaryExpr(f), lateral.unaryExpr(f), f(camber), f(rolling_radius),
+                outer_radius_m, crown_radius_m};
     }
 };
 
@@ -48,16 +49,27 @@ struct Pose {
     Mat3<T> rear_frame_inertia, front_frame_inertia;  // about their mass centres, frame axes
     WheelGeometry<T> rear, front;
 
+    // The same pose with every scalar mapped by f (T → S).
+    template <class S, class F>
+    Pose<S> mapped(const F& f) const {
+        return {f(roll), f(steer), f(pitch),
+                rear_rotation.unaryExpr(f), front_rotation.unaryExpr(f),
+                pitch_axis.unaryExpr(f), steer_axis.unaryExpr(f), steer_point.unaryExpr(f),
+                rear_frame_centre.unaryExpr(f), front_frame_centre.unaryExpr(f),
+                centre_of_pressure.unaryExpr(f),
+                rear_frame_inertia.unaryExpr(f), front_frame_inertia.unaryExpr(f),
+                rear.template mapped<S>(f), front.template mapped<S>(f)};
+    }
+
     // The same pose in another scalar (constant: no derivatives).
     template <class S>
     Pose<S> cast() const {
-        return {S(roll), S(steer), S(pitch),
-                rear_rotation.template cast<S>(), front_rotation.template cast<S>(),
-                pitch_axis.template cast<S>(), steer_axis.template cast<S>(), steer_point.template cast<S>(),
-                rear_frame_centre.template cast<S>(), front_frame_centre.template cast<S>(),
-                centre_of_pressure.template cast<S>(),
-                rear_frame_inertia.template cast<S>(), front_frame_inertia.template cast<S>(),
-                rear.template cast<S>(), front.template cast<S>()};
+        return mapped<S>([](const T& a) { return S(a); });
+    }
+
+    // Its values (a differentiated pose without its derivatives).
+    Pose<double> values() const {
+        return mapped<double>([](const T& a) { return value_of(a); });
     }
 };
 

@@ -7,13 +7,13 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "dynamics/load_solve.hpp"
+#include "dynamics/rate_of.hpp"
 #include "dynamics/unknowns_jacobian.hpp"
-#include "dynamics/unknowns_lu.hpp"
 
 namespace steadyturn::dynamics {
 namespace {
 
-using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxStateSize, 1>>;
 using LoadMatrix = UnknownsMatrix;
 
 // Newton on the loads (MODEL.md §12): only the Magic Formula's N-dependence
@@ -32,14 +32,6 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
     return linear_in_load(v.rear_wheel.tyre) && linear_in_load(v.front_wheel.tyre);
 }
 
-struct LoadSolve {
-    Kinematics<double> kinematics;
-    Unknowns<double> z;
-    // A singular Jacobian shows as a non-finite step below.
-    UnknownsLU lu;
-    int iterations = 0;
-};
-
 // The equations at z and their 15×15 Jacobian (dynamics/unknowns_jacobian.hpp).
 // The tyre laws are evaluated once, with their ∂/∂N, for both.
 void equations_and_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
@@ -49,11 +41,11 @@ void equations_and_jacobian(const Model& m, const Kinematics<double>& k, const U
     J = unknowns_jacobian(m, k, z, &laws);
 }
 
+}  // namespace
+
 // Kinematics in double (they do not depend on z), the Newton on the loads
 // with chord steps (the Jacobian from the start), and the Jacobian at the
 // solution for the implicit-function step; all in double.
-// Fills `solve` in place (it is large: the partial velocities); false when
-// the configuration has no pitch root or the solve fails.
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve) {
     if (!kinematics_into<double>(m, DynState<double>(x), solve.kinematics)) return false;
@@ -100,44 +92,6 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
     return false;
 }
 
-// ẋ from the kinematics and the solved unknowns, laid out as m.layout.
-template <class S>
-DynState<S> rate_of(const Model& m, const Kinematics<S>& k, const Unknowns<S>& z) {
-    const StateLayout& L = m.layout;
-    DynState<S> rate(L.size);
-    auto put = [&](Component c, const S& value) {
-        if (L.has(c)) rate[L.at(c)] = value;
-    };
-    put(kRoll, k.speeds[kRollRate]);
-    put(kSteer, k.speeds[kSteerRate]);
-    put(kRollRateState, z[kRollRate]);
-    put(kSteerRateState, z[kSteerRate]);
-    put(kForwardState, z[kForward]);
-    put(kSidewaysState, z[kSideways]);
-    put(kYawRateState, z[kYawRate]);
-    put(kRearSpinState, z[kRearSpin]);
-    put(kFrontSpinState, z[kFrontSpin]);
-    // MODEL.md §12: σ dλ′/dt = |u_c| (λ − λ′), σ at the current load.
-    const std::array<Component, 2> lag{kRearLag, kFrontLag};
-    const std::array<int, 2> load{kLoadRear, kLoadFront};
-    for (int i = 0; i < 2; ++i) {
-        if (!L.has(lag[i])) continue;
-        const tyre::Tyre& t = i == 0 ? m.vehicle->rear_wheel.tyre : m.vehicle->front_wheel.tyre;
-        const WheelGeometry<S>& w = i == 0 ? k.pose.rear : k.pose.front;
-        const S sigma = relaxation_length<S>(t, z[load[i]], w.camber, k.contact_speed[i]);
-        rate[L.at(lag[i])] = k.contact_speed[i] * (k.slip[i] - k.force_slip[i]) / sigma;
-    }
-    return rate;
-}
-
-template <class S>
-Unknowns<S> as_constants(const Unknowns<double>& z) {
-    Unknowns<S> out;
-    for (int i = 0; i < kUnknownCount; ++i) out[i] = S(z[i]);
-    return out;
-}
-
-}  // namespace
 
 
 Model make_model(const vehicle::Vehicle& v, Control control, double steer_torque_Nm, double drive_torque_Nm,
@@ -260,124 +214,7 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
 
 namespace {
 
-// The pose and the partial velocities depend on (φ, δ) only: they are
-// differentiated in those two directions and then lifted into the state's
-// derivative vector (zero in every other direction).
-using DualQ = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2, 1>>;
-
-struct Lift {
-    std::array<int, 2> at{-1, -1};  // the state index of φ and δ (−1: δ locked)
-
-    DualX operator()(const DualQ& a) const {
-        DualX out(a.value(), DualX::DerType::Zero());
-        for (int d = 0; d < 2; ++d) {
-            if (at[d] >= 0) out.derivatives()[at[d]] = a.derivatives()[d];
-        }
-        return out;
-    }
-    Vec3<DualX> operator()(const Vec3<DualQ>& a) const { return {(*this)(a[0]), (*this)(a[1]), (*this)(a[2])}; }
-    Mat3<DualX> operator()(const Mat3<DualQ>& a) const {
-        Mat3<DualX> out;
-        for (int i = 0; i < 3; ++i) {
-            for (int j = 0; j < 3; ++j) out(i, j) = (*this)(a(i, j));
-        }
-        return out;
-    }
-    WheelGeometry<DualX> operator()(const WheelGeometry<DualQ>& w) const {
-        return {(*this)(w.centre),   (*this)(w.axis),    (*this)(w.down),          (*this)(w.contact),
-                (*this)(w.heading),  (*this)(w.lateral), (*this)(w.camber),        (*this)(w.rolling_radius),
-                w.outer_radius_m,    w.crown_radius_m};
-    }
-    Pose<DualX> operator()(const Pose<DualQ>& p) const {
-        return {(*this)(p.roll),
-                (*this)(p.steer),
-                (*this)(p.pitch),
-                (*this)(p.rear_rotation),
-                (*this)(p.front_rotation),
-                (*this)(p.pitch_axis),
-                (*this)(p.steer_axis),
-                (*this)(p.steer_point),
-                (*this)(p.rear_frame_centre),
-                (*this)(p.front_frame_centre),
-                (*this)(p.centre_of_pressure),
-                (*this)(p.rear_frame_inertia),
-                (*this)(p.front_frame_inertia),
-                (*this)(p.rear),
-                (*this)(p.front)};
-    }
-};
-
-// The differentiated kinematics at x: the pose and the partial velocities in
-// the two directions (φ, δ), lifted; the rest in all of them.
-bool kinematics_by_coordinates(const Model& m, const StateVector& x, const DynState<DualX>& xd,
-                               Kinematics<DualX>& k) {
-    const StateLayout& L = m.layout;
-    Lift lift;
-    lift.at[0] = L.at(kRoll);
-    lift.at[1] = L.has(kSteer) ? L.at(kSteer) : -1;
-    const DualQ roll(x[L.at(kRoll)], 2, 0);
-    const DualQ steer = L.has(kSteer) ? DualQ(x[L.at(kSteer)], 2, 1) : DualQ(m.locked_steer_rad);
-    const std::optional<Pose<DualQ>> pose = pose_at<DualQ>(*m.vehicle, m.rear_frame, roll, steer, m.pitch_guess_rad);
-    if (!pose) return false;
-    k.pose = lift(*pose);
-    for (int j = 0; j < kSpeedCount; ++j) {
-        const Velocities<DualQ> partial = velocities<DualQ>(*pose, Speeds<DualQ>::Unit(j));
-        for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = lift(partial[i]);
-    }
-    kinematics_from_pose(m, xd, k);
-    return true;
-}
-
-// Each slipping tyre's law at the solved load (a constant here: the implicit
-// step below carries the loads' derivatives) in its three inputs λ′, γ, κ,
-// then chained into the state directions.
-using DualTyre = Eigen::AutoDiffScalar<Eigen::Matrix<double, 3, 1>>;
-
-std::array<tyre::TyreForces<DualX>, 2> laws_by_inputs(const Model& m, const Kinematics<DualX>& k,
-                                                      const Unknowns<double>& z) {
-    std::array<tyre::TyreForces<DualX>, 2> laws;
-    for (int i = 0; i < 2; ++i) {
-        const tyre::Tyre& t = i == 0 ? m.vehicle->rear_wheel.tyre : m.vehicle->front_wheel.tyre;
-        if (is_rigid(t)) {
-            laws[i] = {DualX(0.0), DualX(0.0), DualX(0.0)};  // not read for a rigid tyre
-            continue;
-        }
-        const DualX& camber = (i == 0 ? k.pose.rear : k.pose.front).camber;
-        const std::array<const DualX*, 3> input{&k.force_slip[i], &camber, &k.kappa[i]};
-        const tyre::TyreForces<DualTyre> f = tyre::tyre_forces<DualTyre>(
-            t, DualTyre(input[0]->value(), 3, 0), DualTyre(input[1]->value(), 3, 1),
-            DualTyre(z[i == 0 ? kLoadRear : kLoadFront]), DualTyre(input[2]->value(), 3, 2));
-        auto chain = [&](const DualTyre& out) {
-            DualX r(out.value(), DualX::DerType::Zero());
-            for (int d = 0; d < 3; ++d) r.derivatives() += out.derivatives()[d] * input[d]->derivatives();
-            return r;
-        };
-        laws[i] = {chain(f.Fx_N), chain(f.Fy_N), chain(f.Mz_Nm)};
-    }
-    return laws;
-}
-
-// ẋ and A from the differentiated kinematics and the solved loads. `laws`:
-// the tyre laws already differentiated into the state directions, or null
-// for the equations to differentiate them through k themselves.
-void rate_and_jacobian(const Model& m, const LoadSolve& solve, const Kinematics<DualX>& k,
-                       const std::array<tyre::TyreForces<DualX>, 2>* laws, StateVector& rate, SystemMatrix& A,
-                       SpeedJacobian* speeds) {
-    const int n = m.layout.size;
-    const Unknowns<DualX> e = equations(m, k, as_constants<DualX>(solve.z), laws);
-    const Unknowns<DualX> z = implicit_step<DualX>(solve.z, solve.lu, e);
-    const DynState<DualX> r = rate_of(m, k, z);
-    rate.resize(n);
-    A.resize(n, n);
-    for (int i = 0; i < n; ++i) {
-        rate[i] = r[i].value();
-        A.row(i) = r[i].derivatives().head(n).transpose();
-    }
-    if (speeds != nullptr) {
-        speeds->resize(kSpeedCount, n);
-        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k.speeds[i].derivatives().head(n).transpose();
-    }
-}
+using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxStateSize, 1>>;
 
 DynState<DualX> seeded_state(const StateVector& x) {
     const Eigen::Index n = x.size();
@@ -388,26 +225,27 @@ DynState<DualX> seeded_state(const StateVector& x) {
 
 }  // namespace
 
-bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A, SpeedJacobian* speeds,
-               const LoadGuess* guess) {
-    LoadSolve solved;
-    if (!solve_loads(m, x, guess, true, solved)) return false;
-    const DynState<DualX> xd = seeded_state(x);
-    // Large (the partial velocities): built in place.
-    Kinematics<DualX> k;
-    if (!kinematics_by_coordinates(m, x, xd, k)) return false;
-    const std::array<tyre::TyreForces<DualX>, 2> laws = laws_by_inputs(m, k, solved.z);
-    rate_and_jacobian(m, solved, k, &laws, rate, A, speeds);
-    return true;
-}
-
 bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
                                 SpeedJacobian* speeds) {
     LoadSolve solved;
     if (!solve_loads(m, x, nullptr, true, solved)) return false;
     const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, seeded_state(x));
     if (!k) return false;
-    rate_and_jacobian(m, solved, *k, nullptr, rate, A, speeds);
+    // The solved unknowns as constants: the implicit step carries their derivatives.
+    const Unknowns<DualX> e = equations(m, *k, solved.z);
+    const Unknowns<DualX> z = implicit_step<DualX>(solved.z, solved.lu, e);
+    const DynState<DualX> r = rate_of(m, *k, z);
+    const int n = m.layout.size;
+    rate.resize(n);
+    A.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+        rate[i] = r[i].value();
+        A.row(i) = r[i].derivatives().head(n).transpose();
+    }
+    if (speeds != nullptr) {
+        speeds->resize(kSpeedCount, n);
+        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k->speeds[i].derivatives().head(n).transpose();
+    }
     return true;
 }
 

@@ -66,8 +66,9 @@ std::optional<StateRate> state_rate(const Model& m, const StateVector& x, const 
 using SpeedJacobian = Eigen::Matrix<double, kSpeedCount, Eigen::Dynamic, 0, kSpeedCount, kMaxStateSize>;
 
 // ẋ and A = ∂ẋ/∂x at x; false when evaluate() would be empty.
-// The pose and the partial velocities (functions of φ, δ alone) are
-// differentiated in those two directions only, the rest in all of them.
+// Two passes (dynamics/linearise.cpp): the coordinates φ, δ, on which the
+// pose and the partial velocities depend, with everything 2-wide; the
+// other states with the pose and partials as plain doubles.
 // `guess` (optional) starts the load solve, as for evaluate().
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
                SpeedJacobian* speeds = nullptr, const LoadGuess* guess = nullptr);

@@ -1,6 +1,6 @@
-// The exact A = ∂ẋ/∂x of dynamics::linearise (the pose and the partial
-// velocities differentiated in the two directions φ, δ only, then lifted)
-// equals forward AutoDiff in every state direction through the whole model
+// The exact A = ∂ẋ/∂x of dynamics::linearise (two passes: the directions
+// φ, δ, then the other states with the pose and partial velocities as plain
+// doubles) equals forward AutoDiff in every state direction through the whole model
 // (dynamics::linearise_by_full_autodiff), at general non-steady states:
 // rigid tyres (the benchmark), Magic Formula tyres with lag and rolling
 // resistance (the default motorcycle), linear tyres with lag, free and fixed
