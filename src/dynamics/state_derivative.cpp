@@ -32,15 +32,6 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
     return linear_in_load(v.rear_wheel.tyre) && linear_in_load(v.front_wheel.tyre);
 }
 
-// The equations at z and their 15×15 Jacobian (dynamics/unknowns_jacobian.hpp).
-// The tyre laws are evaluated once, with their ∂/∂N, for both.
-void equations_and_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
-                            Unknowns<double>& r, LoadMatrix& J) {
-    const LawsAtLoads laws = laws_at_loads(m, k, z);
-    r = equations<double>(m, k, z, &laws.value);
-    J = unknowns_jacobian(m, k, z, &laws);
-}
-
 }  // namespace
 
 // Kinematics in double (they do not depend on z), the Newton on the loads
@@ -60,9 +51,11 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
         solve.z[kLongitudinalFront] = guess->longitudinal_N[1];
         solve.z[kLateralFront] = guess->lateral_N[1];
     }
-    Unknowns<double> r;
-    LoadMatrix J;
-    equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
+    // The equations at z and their 15×15 Jacobian (dynamics/unknowns_jacobian.hpp),
+    // the tyre laws evaluated once, with their ∂/∂N, for both.
+    const LawsAtLoads laws = laws_at_loads(m, solve.kinematics, solve.z);
+    Unknowns<double> r = equations<double>(m, solve.kinematics, solve.z, &laws.value);
+    LoadMatrix J = unknowns_jacobian(m, solve.kinematics, solve.z, &laws);
     solve.lu.compute(m, J);
     const bool linear = loads_enter_linearly(*m.vehicle);
     for (int it = 0; it < kMaxLoadIterations; ++it) {
@@ -73,9 +66,11 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
         // Affine equations: one step is the solution, and J is exact there.
         if (linear) return true;
         const double load_step = std::max(std::abs(step[kLoadRear]), std::abs(step[kLoadFront]));
+        // Only J's load columns depend on z (the tyre laws' ∂/∂N): a fresh
+        // Jacobian is those two columns at the new z.
         if (load_step <= kLoadStepTolerance * weight_N) {
             if (jacobian_at_solution) {
-                equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
+                set_load_columns(m, solve.kinematics, laws_at_loads(m, solve.kinematics, solve.z), J);
                 solve.lu.compute(m, J);
             }
             return true;
@@ -83,7 +78,9 @@ bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, b
         if (it == 0 && guess == nullptr) {
             // The static share can be far off: one fresh Jacobian makes the
             // chord steps contract fast.
-            equations_and_jacobian(m, solve.kinematics, solve.z, r, J);
+            const LawsAtLoads laws = laws_at_loads(m, solve.kinematics, solve.z);
+            r = equations<double>(m, solve.kinematics, solve.z, &laws.value);
+            set_load_columns(m, solve.kinematics, laws, J);
             solve.lu.compute(m, J);
         } else {
             r = equations<double>(m, solve.kinematics, solve.z);

@@ -67,31 +67,21 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
             b.mass_kg * lin.transpose().lazyProduct(lin) + ang.transpose().lazyProduct(ang_inertia);
     }
 
-    // Loads of each tyre: S c + F n − N ẑ at the material point, and on the
-    // wheel M_z(N) ẑ − f_w sgn(ω_s) N ρ w (MODEL.md §5).
-    const Vec3<double> z_down = Vec3<double>::UnitZ();
+    // Loads of each tyre: S c + F n − N ẑ at the material point (S, F here;
+    // N in set_load_columns).
     const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
-    const std::array<int, 2> wheel_omega{kOmegaRearWheel, kOmegaFrontWheel};
-    const std::array<int, 2> load{kLoadRear, kLoadFront};
     const std::array<int, 2> longitudinal{kLongitudinalRear, kLongitudinalFront};
-    const std::array<int, 2> spin{kRearSpin, kFrontSpin};
     for (int i = 0; i < 2; ++i) {
-        const tyre::Tyre& t = eom_detail::tyre_of(m, i);
-        const vehicle::Wheel& wheel = i == 0 ? v.rear_wheel : v.front_wheel;
         const WheelGeometry<double>& w = eom_detail::wheel_of(p, i);
-        const tyre::TyreForces<double>& d_law = at.d_load[i];
-        const Vec3<double> moment_per_N =
-            d_law.Mz_Nm * z_down - (wheel.rolling_resistance * tyre::sgn(k.speeds[spin[i]])) * w.rolling_radius * w.axis;
         for (int row = 0; row < kSpeedCount; ++row) {
             const Vec3<double>& at = pv[row][material[i]];
             J(row, longitudinal[i]) = at.dot(w.heading);
             J(row, longitudinal[i] + 1) = at.dot(w.lateral);
-            J(row, load[i]) = -at.dot(z_down) + pv[row][wheel_omega[i]].dot(moment_per_N);
         }
         // Tyre rows: rolling without slip at acceleration level (the
         // material point's partials), or S − S_law(N), F − F_law(N).
         const int row = longitudinal[i];
-        if (is_rigid(t)) {
+        if (is_rigid(eom_detail::tyre_of(m, i))) {
             for (int j = 0; j < kSpeedCount; ++j) {
                 J(row, j) = pv[j][material[i]].dot(w.heading);
                 J(row + 1, j) = pv[j][material[i]].dot(w.lateral);
@@ -99,8 +89,6 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
         } else {
             J(row, row) = 1.0;
             J(row + 1, row + 1) = 1.0;
-            J(row, load[i]) = -d_law.Fx_N;
-            J(row + 1, load[i]) = -d_law.Fy_N;
         }
     }
 
@@ -112,7 +100,39 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
     // The contacts: ḧ = 0 and P̈_f·ẑ = 0.
     J(kLoadRear, kHeightRate) = 1.0;
     for (int j = 0; j < kSpeedCount; ++j) J(kLoadFront, j) = pv[j][kFrontContactRate].z();
+    set_load_columns(m, k, at, J);
     return J;
+}
+
+void set_load_columns(const Model& m, const Kinematics<double>& k, const LawsAtLoads& laws, UnknownsMatrix& J) {
+    // N's loads: −N ẑ at the material point and, on the wheel,
+    // M_z(N) ẑ − f_w sgn(ω_s) N ρ w (MODEL.md §5); in a slipping tyre's rows
+    // −∂(S_law, F_law)/∂N.
+    const vehicle::Vehicle& v = *m.vehicle;
+    const PartialVelocities<double>& pv = k.partials;
+    const Vec3<double> z_down = Vec3<double>::UnitZ();
+    const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
+    const std::array<int, 2> wheel_omega{kOmegaRearWheel, kOmegaFrontWheel};
+    const std::array<int, 2> load{kLoadRear, kLoadFront};
+    const std::array<int, 2> longitudinal{kLongitudinalRear, kLongitudinalFront};
+    const std::array<int, 2> spin{kRearSpin, kFrontSpin};
+    for (int i = 0; i < 2; ++i) {
+        const vehicle::Wheel& wheel = i == 0 ? v.rear_wheel : v.front_wheel;
+        const WheelGeometry<double>& w = eom_detail::wheel_of(k.pose, i);
+        const tyre::TyreForces<double>& d_law = laws.d_load[i];
+        const Vec3<double> moment_per_N =
+            d_law.Mz_Nm * z_down - (wheel.rolling_resistance * tyre::sgn(k.speeds[spin[i]])) * w.rolling_radius * w.axis;
+        J.col(load[i]).setZero();
+        for (int row = 0; row < kSpeedCount; ++row) {
+            J(row, load[i]) = -pv[row][material[i]].dot(z_down) + pv[row][wheel_omega[i]].dot(moment_per_N);
+        }
+        if (!is_rigid(eom_detail::tyre_of(m, i))) {
+            J(longitudinal[i], load[i]) = -d_law.Fx_N;
+            J(longitudinal[i] + 1, load[i]) = -d_law.Fy_N;
+        }
+    }
+    // Fixed control: the steer row is δ̈ = 0.
+    if (m.control == Control::fixed) J(kSteerRate, kLoadRear) = J(kSteerRate, kLoadFront) = 0.0;
 }
 
 }  // namespace steadyturn::dynamics

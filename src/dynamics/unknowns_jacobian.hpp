@@ -39,4 +39,10 @@ LawsAtLoads laws_at_loads(const Model& m, const Kinematics<double>& k, const Unk
 UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z,
                                  const LawsAtLoads* laws = nullptr);
 
+// The two load columns of J alone, at `laws` (laws_at_loads at the z of
+// interest): the only columns that depend on z (through the tyre laws'
+// ∂/∂N), so a Jacobian at another z of the same kinematics is refreshed by
+// this alone.
+void set_load_columns(const Model& m, const Kinematics<double>& k, const LawsAtLoads& laws, UnknownsMatrix& J);
+
 }  // namespace steadyturn::dynamics
