@@ -145,9 +145,28 @@ PartialVelocities<T> partial_velocities(const Pose<T>& p) {
 template <class P, class S>
 Velocities<S> combine(const PartialVelocities<P>& partials, const Speeds<S>& s) {
     Velocities<S> out;
-    for (int i = 0; i < kVelocityCount; ++i) {
-        out[i] = Vec3<S>::Zero();
-        for (int k = 0; k < kSpeedCount; ++k) out[i] += s[k] * partials[k][i];
+    if constexpr (!DualNumber<P> && DualNumber<S>) {
+        // Constant partials: values and derivatives are two products with
+        // the 60 × 9 matrix of the partials, [v] = [partials] s and
+        // ∂[v] = [partials] ∂s.
+        constexpr int kRows = 3 * kVelocityCount;
+        constexpr int kDirections = S::DerType::RowsAtCompileTime;
+        Eigen::Matrix<double, kRows, kSpeedCount> by_speed;
+        Eigen::Matrix<double, kSpeedCount, 1> speed;
+        Eigen::Matrix<double, kSpeedCount, kDirections> speed_derivatives;
+        for (int k = 0; k < kSpeedCount; ++k) {
+            for (int i = 0; i < kVelocityCount; ++i) by_speed.template block<3, 1>(3 * i, k) = partials[k][i];
+            speed[k] = s[k].value();
+            speed_derivatives.row(k) = s[k].derivatives().transpose();
+        }
+        const Eigen::Matrix<double, kRows, 1> value = by_speed * speed;
+        const Eigen::Matrix<double, kRows, kDirections> derivatives = by_speed.lazyProduct(speed_derivatives);
+        for (int r = 0; r < kRows; ++r) out[r / 3][r % 3] = S(value[r], derivatives.row(r).transpose());
+    } else {
+        for (int i = 0; i < kVelocityCount; ++i) {
+            out[i] = Vec3<S>::Zero();
+            for (int k = 0; k < kSpeedCount; ++k) out[i] += s[k] * partials[k][i];
+        }
     }
     return out;
 }
