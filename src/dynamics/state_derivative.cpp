@@ -209,41 +209,4 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
     return e;
 }
 
-namespace {
-
-using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxStateSize, 1>>;
-
-DynState<DualX> seeded_state(const StateVector& x) {
-    const Eigen::Index n = x.size();
-    DynState<DualX> xd(n);
-    for (Eigen::Index i = 0; i < n; ++i) xd[i] = DualX(x[i], kMaxStateSize, i);
-    return xd;
-}
-
-}  // namespace
-
-bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
-                                SpeedJacobian* speeds) {
-    LoadSolve solved;
-    if (!solve_loads(m, x, nullptr, true, solved)) return false;
-    const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, seeded_state(x));
-    if (!k) return false;
-    // The solved unknowns as constants: the implicit step carries their derivatives.
-    const Unknowns<DualX> e = equations(m, *k, solved.z);
-    const Unknowns<DualX> z = implicit_step<DualX>(solved.z, solved.lu, e);
-    const DynState<DualX> r = rate_of(m, *k, z);
-    const int n = m.layout.size;
-    rate.resize(n);
-    A.resize(n, n);
-    for (int i = 0; i < n; ++i) {
-        rate[i] = r[i].value();
-        A.row(i) = r[i].derivatives().head(n).transpose();
-    }
-    if (speeds != nullptr) {
-        speeds->resize(kSpeedCount, n);
-        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k->speeds[i].derivatives().head(n).transpose();
-    }
-    return true;
-}
-
 }  // namespace steadyturn::dynamics

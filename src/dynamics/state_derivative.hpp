@@ -73,10 +73,4 @@ using SpeedJacobian = Eigen::Matrix<double, kSpeedCount, Eigen::Dynamic, 0, kSpe
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
                SpeedJacobian* speeds = nullptr, const LoadGuess* guess = nullptr);
 
-// The same by forward AutoDiff in every state direction through everything
-// (the pose and partial velocities included): the independent route the
-// tests compare linearise() with.
-bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
-                                SpeedJacobian* speeds = nullptr);
-
 }  // namespace steadyturn::dynamics

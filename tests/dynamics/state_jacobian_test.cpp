@@ -1,7 +1,7 @@
 // The exact A = ∂ẋ/∂x of dynamics::linearise (two passes: the directions
 // φ, δ, then the other states with the pose and partial velocities as plain
 // doubles) equals forward AutoDiff in every state direction through the whole model
-// (dynamics::linearise_by_full_autodiff), at general non-steady states:
+// (linearise_by_full_autodiff below), at general non-steady states:
 // rigid tyres (the benchmark), Magic Formula tyres with lag and rolling
 // resistance (the default motorcycle), linear tyres with lag, free and fixed
 // control. Both routes are exact; they differ by round-off only.
@@ -12,7 +12,11 @@
 #include <cstdio>
 #include <random>
 
+#include <unsupported/Eigen/AutoDiff>
+
 #include "support/default_bike.hpp"
+#include "dynamics/load_solve.hpp"
+#include "dynamics/rate_of.hpp"
 #include "dynamics/state_derivative.hpp"
 #include "io/vehicle_loader.hpp"
 #include "support/files.hpp"
@@ -21,6 +25,44 @@
 
 namespace steadyturn::dynamics {
 namespace {
+
+// The reference: forward AutoDiff in every state direction through
+// everything (the pose and partial velocities included), through the same
+// load solve and implicit step. Here, not in the library: only this test
+// uses it, and its 11-wide instantiation of the model is a sizeable
+// compile.
+using DualX = Eigen::AutoDiffScalar<Eigen::Matrix<double, kMaxStateSize, 1>>;
+
+DynState<DualX> seeded_state(const StateVector& x) {
+    const Eigen::Index n = x.size();
+    DynState<DualX> xd(n);
+    for (Eigen::Index i = 0; i < n; ++i) xd[i] = DualX(x[i], kMaxStateSize, i);
+    return xd;
+}
+
+bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
+                                SpeedJacobian* speeds) {
+    LoadSolve solved;
+    if (!solve_loads(m, x, nullptr, true, solved)) return false;
+    const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, seeded_state(x));
+    if (!k) return false;
+    // The solved unknowns as constants: the implicit step carries their derivatives.
+    const Unknowns<DualX> e = equations(m, *k, solved.z);
+    const Unknowns<DualX> z = implicit_step<DualX>(solved.z, solved.lu, e);
+    const DynState<DualX> r = rate_of(m, *k, z);
+    const int n = m.layout.size;
+    rate.resize(n);
+    A.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+        rate[i] = r[i].value();
+        A.row(i) = r[i].derivatives().head(n).transpose();
+    }
+    if (speeds != nullptr) {
+        speeds->resize(kSpeedCount, n);
+        for (int i = 0; i < kSpeedCount; ++i) speeds->row(i) = k->speeds[i].derivatives().head(n).transpose();
+    }
+    return true;
+}
 
 // Per row, relative to the row's largest entry (the entries of a row share
 // units): sums of products carry ~1e3–1e4 ε of it.
