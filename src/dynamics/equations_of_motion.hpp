@@ -82,6 +82,24 @@ struct Kinematics {
     std::array<S, 2> kappa;         // −(v_m·c)/|u_c|
     std::array<S, 2> contact_speed; // |u_c|
 
+    // Their values (differentiated kinematics without the derivatives).
+    Kinematics<double> values() const {
+        Kinematics<double> k;
+        k.pose = pose.values();
+        k.speeds = values_of(speeds);
+        for (int j = 0; j < kSpeedCount; ++j) {
+            for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = values_of(partials[j][i]);
+        }
+        for (int i = 0; i < kVelocityCount; ++i) k.velocity[i] = values_of(velocity[i]);
+        for (int i = 0; i < 2; ++i) {
+            k.slip[i] = value_of(slip[i]);
+            k.force_slip[i] = value_of(force_slip[i]);
+            k.kappa[i] = value_of(kappa[i]);
+            k.contact_speed[i] = value_of(contact_speed[i]);
+        }
+        return k;
+    }
+
     // The same kinematics in another scalar (constant: no derivatives).
     template <class S2>
     Kinematics<S2> cast() const {

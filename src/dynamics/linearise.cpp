@@ -99,20 +99,18 @@ DynState<S> rate_by_pass(const Model& m, const LoadSolve& solve, const Kinematic
 
 bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A, SpeedJacobian* speeds,
                const LoadGuess* guess) {
-    LoadSolve solved;
-    if (!solve_loads(m, x, guess, true, solved)) return false;
     const int n = m.layout.size;
     const int q = coordinates_in(m.layout);
     // Large (the partial velocities): built in place.
     Kinematics<DualQ> by_coordinates;
     if (!kinematics_into(m, seeded<DualQ>(x, 0, q), by_coordinates)) return false;
+    // The loads at the values of those kinematics (no second pose in double).
+    LoadSolve solved;
+    solved.kinematics = by_coordinates.values();
+    if (!solve_loads_from_kinematics(m, guess, true, solved)) return false;
     Kinematics<DualR, double> by_rates;
-    by_rates.pose = by_coordinates.pose.values();
-    for (int j = 0; j < kSpeedCount; ++j) {
-        for (int i = 0; i < kVelocityCount; ++i) {
-            by_rates.partials[j][i] = values_of(by_coordinates.partials[j][i]);
-        }
-    }
+    by_rates.pose = solved.kinematics.pose;
+    by_rates.partials = solved.kinematics.partials;
     kinematics_from_pose(m, seeded<DualR>(x, q, n - q), by_rates);
 
     const LawsByInputs laws = laws_by_inputs(m, by_coordinates, solved.z);

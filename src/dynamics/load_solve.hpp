@@ -28,4 +28,9 @@ struct LoadSolve {
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve);
 
+// The same from solve.kinematics, already set (A's routes: the values of
+// their own differentiated kinematics, the pose at its polished pitch).
+bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool jacobian_at_solution,
+                                 LoadSolve& solve);
+
 }  // namespace steadyturn::dynamics

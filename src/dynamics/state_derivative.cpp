@@ -40,6 +40,11 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve) {
     if (!kinematics_into<double>(m, DynState<double>(x), solve.kinematics)) return false;
+    return solve_loads_from_kinematics(m, guess, jacobian_at_solution, solve);
+}
+
+bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool jacobian_at_solution,
+                                 LoadSolve& solve) {
     const double weight_N = m.vehicle->total_mass_kg() * m.vehicle->gravity_mps2;
     solve.z.setZero();
     solve.z[kLoadRear] = solve.z[kLoadFront] = 0.5 * weight_N;

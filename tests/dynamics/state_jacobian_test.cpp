@@ -42,10 +42,11 @@ DynState<DualX> seeded_state(const StateVector& x) {
 
 bool linearise_by_full_autodiff(const Model& m, const StateVector& x, StateVector& rate, SystemMatrix& A,
                                 SpeedJacobian* speeds) {
-    LoadSolve solved;
-    if (!solve_loads(m, x, nullptr, true, solved)) return false;
     const std::optional<Kinematics<DualX>> k = kinematics<DualX>(m, seeded_state(x));
     if (!k) return false;
+    LoadSolve solved;
+    solved.kinematics = k->values();
+    if (!solve_loads_from_kinematics(m, nullptr, true, solved)) return false;
     // The solved unknowns as constants: the implicit step carries their derivatives.
     const Unknowns<DualX> e = equations(m, *k, solved.z);
     const Unknowns<DualX> z = implicit_step<DualX>(solved.z, solved.lu, e);
