@@ -82,41 +82,34 @@ struct Kinematics {
     std::array<S, 2> kappa;         // −(v_m·c)/|u_c|
     std::array<S, 2> contact_speed; // |u_c|
 
-    // Their values (differentiated kinematics without the derivatives).
-    Kinematics<double> values() const {
-        Kinematics<double> k;
-        k.pose = pose.values();
-        k.speeds = values_of(speeds);
+    // The same kinematics with every scalar mapped by f (S, P → S2).
+    template <class S2, class F>
+    Kinematics<S2> mapped(const F& f) const {
+        Kinematics<S2> k;
+        k.pose = pose.template mapped<S2>(f);
+        k.speeds = speeds.unaryExpr(f);
         for (int j = 0; j < kSpeedCount; ++j) {
-            for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = values_of(partials[j][i]);
+            for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = partials[j][i].unaryExpr(f);
         }
-        for (int i = 0; i < kVelocityCount; ++i) k.velocity[i] = values_of(velocity[i]);
+        for (int i = 0; i < kVelocityCount; ++i) k.velocity[i] = velocity[i].unaryExpr(f);
         for (int i = 0; i < 2; ++i) {
-            k.slip[i] = value_of(slip[i]);
-            k.force_slip[i] = value_of(force_slip[i]);
-            k.kappa[i] = value_of(kappa[i]);
-            k.contact_speed[i] = value_of(contact_speed[i]);
+            k.slip[i] = f(slip[i]);
+            k.force_slip[i] = f(force_slip[i]);
+            k.kappa[i] = f(kappa[i]);
+            k.contact_speed[i] = f(contact_speed[i]);
         }
         return k;
+    }
+
+    // Their values (differentiated kinematics without the derivatives).
+    Kinematics<double> values() const {
+        return mapped<double>([](const auto& a) { return value_of(a); });
     }
 
     // The same kinematics in another scalar (constant: no derivatives).
     template <class S2>
     Kinematics<S2> cast() const {
-        Kinematics<S2> k;
-        k.pose = pose.template cast<S2>();
-        k.speeds = speeds.template cast<S2>();
-        for (int j = 0; j < kSpeedCount; ++j) {
-            for (int i = 0; i < kVelocityCount; ++i) k.partials[j][i] = partials[j][i].template cast<S2>();
-        }
-        for (int i = 0; i < kVelocityCount; ++i) k.velocity[i] = velocity[i].template cast<S2>();
-        for (int i = 0; i < 2; ++i) {
-            k.slip[i] = S2(slip[i]);
-            k.force_slip[i] = S2(force_slip[i]);
-            k.kappa[i] = S2(kappa[i]);
-            k.contact_speed[i] = S2(contact_speed[i]);
-        }
-        return k;
+        return mapped<S2>([](const auto& a) { return S2(a); });
     }
 };
 

@@ -66,11 +66,6 @@ struct Pose {
     Pose<S> cast() const {
         return mapped<S>([](const T& a) { return S(a); });
     }
-
-    // Its values (a differentiated pose without its derivatives).
-    Pose<double> values() const {
-        return mapped<double>([](const T& a) { return value_of(a); });
-    }
 };
 
 namespace pose_detail {
