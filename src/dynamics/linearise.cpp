@@ -14,6 +14,8 @@
 
 #include "dynamics/state_derivative.hpp"
 
+#include <cassert>
+
 #include <unsupported/Eigen/AutoDiff>
 
 #include "dynamics/load_solve.hpp"
@@ -101,6 +103,8 @@ bool linearise(const Model& m, const StateVector& x, StateVector& rate, SystemMa
                const LoadGuess* guess) {
     const int n = m.layout.size;
     const int q = coordinates_in(m.layout);
+    // Locked steer drops δ̇ with δ: at most nine other states either way.
+    assert(n - q <= kRateCount);
     // Large (the partial velocities): built in place.
     Kinematics<DualQ> by_coordinates;
     if (!kinematics_into(m, seeded<DualQ>(x, 0, q), by_coordinates)) return false;
