@@ -83,9 +83,9 @@ bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool ja
         if (it == 0 && guess == nullptr) {
             // The static share can be far off: one fresh Jacobian makes the
             // chord steps contract fast.
-            const LawsAtLoads laws = laws_at_loads(m, solve.kinematics, solve.z);
-            r = equations<double>(m, solve.kinematics, solve.z, &laws.value);
-            set_load_columns(m, solve.kinematics, laws, J);
+            const LawsAtLoads fresh = laws_at_loads(m, solve.kinematics, solve.z);
+            r = equations<double>(m, solve.kinematics, solve.z, &fresh.value);
+            set_load_columns(m, solve.kinematics, fresh, J);
             solve.lu.compute(m, J);
         } else {
             r = equations<double>(m, solve.kinematics, solve.z);

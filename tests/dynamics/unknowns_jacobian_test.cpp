@@ -4,7 +4,8 @@
 // equations themselves (dynamics/equations_of_motion.hpp), at general
 // non-steady states and unknowns: rigid tyres (the benchmark), Magic Formula
 // tyres with lag and rolling resistance (the default motorcycle), linear
-// tyres, free and fixed control.
+// tyres, free and fixed control; and only its load columns depend on the
+// unknowns (dynamics::set_load_columns refreshes them alone).
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,17 @@ void expect_same_jacobian(const vehicle::Vehicle& v, Control control) {
         for (int i = kLongitudinalRear; i < kUnknownCount; ++i) z[i] = 0.2 * weight_N * unit(random);
         const UnknownsMatrix direct = unknowns_jacobian(m, *k, z);
         const UnknownsMatrix reference = autodiff_jacobian(m, *k, z);
+        // Only the load columns depend on z: a Jacobian formed at other
+        // unknowns and refreshed there (what the load solve does at its
+        // solution) is the same matrix, bit for bit.
+        Unknowns<double> other = z;
+        other[kLoadRear] *= 1.3;
+        other[kLoadFront] *= 0.7;
+        other.head<kSpeedCount>() *= -1.0;
+        other.tail<kUnknownCount - kLongitudinalRear>() *= 0.5;
+        UnknownsMatrix refreshed = unknowns_jacobian(m, *k, other);
+        set_load_columns(m, *k, laws_at_loads(m, *k, z), refreshed);
+        EXPECT_EQ((refreshed - direct).cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
         for (int i = 0; i < kUnknownCount; ++i) {
             const double scale = reference.row(i).cwiseAbs().maxCoeff();
             ASSERT_GT(scale, 0.0) << "row " << i;
