@@ -89,8 +89,8 @@ constexpr double kRollStart_deg = 5.0, kRollStep_deg = 0.25;
 constexpr double kSteerStart_deg = 0.5, kSteerStep_deg = 0.03125;
 
 void BM_RollSteerMap(benchmark::State& state) {
-    solver::MapGrid grid{grid_rad(kRollStart_deg, kRollStep_deg, kGridCount),
-                         grid_rad(kSteerStart_deg, kSteerStep_deg, kGridCount)};
+    solver::MapGrid grid = solver::MapGrid::roll_by_steer(grid_rad(kRollStart_deg, kRollStep_deg, kGridCount),
+                                                          grid_rad(kSteerStart_deg, kSteerStep_deg, kGridCount));
     solver::MapOptions options;
     options.point.method = static_cast<solver::SolveMethod>(state.range(0));
     options.threads = static_cast<unsigned>(state.range(1));
@@ -102,8 +102,9 @@ constexpr int kHardRollCount = 221, kHardSteerCount = 201;
 constexpr double kHardSteerStart_deg = -2.0, kHardSteerStep_deg = 0.05;
 
 void BM_HardGrid(benchmark::State& state) {
-    solver::MapGrid grid{grid_rad(kRollStart_deg, kRollStep_deg, kHardRollCount),
-                         grid_rad(kHardSteerStart_deg, kHardSteerStep_deg, kHardSteerCount)};
+    solver::MapGrid grid =
+        solver::MapGrid::roll_by_steer(grid_rad(kRollStart_deg, kRollStep_deg, kHardRollCount),
+                                       grid_rad(kHardSteerStart_deg, kHardSteerStep_deg, kHardSteerCount));
     solver::MapOptions options;
     options.threads = 1;
     measure_maps(state, grid, options, "hard grid, newton");

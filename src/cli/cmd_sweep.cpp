@@ -185,7 +185,8 @@ void write_maps(const SweepOptions& options, const io::VehicleVariants& variants
     if (options.output.find(kPatternMark) == std::string::npos && !std::filesystem::is_directory(options.output)) {
         throw io::InputError("-o '" + options.output + "': not a directory (and no {} for the variant's label)");
     }
-    const solver::MapGrid grid{grid_rad(options.roll, "--roll"), grid_rad(options.steer, "--steer")};
+    const solver::MapGrid grid =
+        solver::MapGrid::roll_by_steer(grid_rad(options.roll, "--roll"), grid_rad(options.steer, "--steer"));
     check_map_limits(grid.roll_rad.size(), grid.steer_rad.size(), "--steer");
     for (const Variant& variant : factorial) io::check_output_path(map_path(options.output, variant));
     for (const Variant& variant : factorial) {

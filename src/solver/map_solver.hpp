@@ -23,6 +23,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "solver/point_result.hpp"
@@ -40,6 +41,15 @@ struct MapGrid {
     std::vector<double> steer_rad;  // MapAxis::steer: the row's points, in this order
     std::vector<double> speed_mps;  // MapAxis::speed: the row's points, in this order
     MapAxis axis = MapAxis::steer;
+
+    // A roll × steer grid (every member named: GCC's
+    // -Wmissing-field-initializers flags aggregate initialisation that omits one).
+    static MapGrid roll_by_steer(std::vector<double> rolls_rad, std::vector<double> steers_rad) {
+        MapGrid grid;
+        grid.roll_rad = std::move(rolls_rad);
+        grid.steer_rad = std::move(steers_rad);
+        return grid;
+    }
 
     std::size_t columns() const { return axis == MapAxis::steer ? steer_rad.size() : speed_mps.size(); }
     std::size_t size() const { return roll_rad.size() * columns(); }

@@ -196,7 +196,8 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         // The chord matrix's inverse, with Broyden's update after each step
         // (as quasi_newton_solve's), from the node's A⁻¹.
         ArcMatrix inverse = from.augmented_inverse;
-        ArcVector F_last, step_last;
+        // Zero until the first chord step sets them (read only when `broyden`).
+        ArcVector F_last = ArcVector::Zero(), step_last = ArcVector::Zero();
         bool broyden = false;  // F_last and step_last hold the last chord step
         for (;; ++iterations) {
             if (sense_steer(y[kSteer]) > options_.max_steer_rad) break;

@@ -90,7 +90,7 @@ TEST_P(CrossCommandAgreement, PointMapAndTrimGiveTheSameTurn) {
     std::vector<std::vector<PointResult>> maps;
     std::vector<MapGrid> grids;
     for (const double step : steps_deg) {
-        const MapGrid grid{roll, range_rad(-3.0, 8.0, step)};
+        const MapGrid grid = MapGrid::roll_by_steer(roll, range_rad(-3.0, 8.0, step));
         for (const unsigned threads : {1u, 2u}) {
             solver::MapOptions options;
             options.threads = threads;
@@ -181,8 +181,8 @@ TEST(PrincipalArc, TurnsOfAnIndependentFineContinuation) {
 TEST(PrincipalArc, HighRollMapsAgreeBetweenSteerSteps) {
     const vehicle::Vehicle v = default_bike();
     const std::vector<double> roll = range_rad(44.0, 56.0, 0.25);
-    const MapGrid coarse{roll, range_rad(-3.0, 8.0, 0.5)};
-    const MapGrid fine{roll, range_rad(-3.0, 8.0, 0.02)};
+    const MapGrid coarse = MapGrid::roll_by_steer(roll, range_rad(-3.0, 8.0, 0.5));
+    const MapGrid fine = MapGrid::roll_by_steer(roll, range_rad(-3.0, 8.0, 0.02));
     const auto a = solver::solve_map(v, coarse);
     const auto b = solver::solve_map(v, fine);
     const auto scale = test::zero_scales(a);

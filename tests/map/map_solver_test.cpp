@@ -44,7 +44,7 @@ std::vector<double> range_rad(double start_deg, double end_deg, double step_deg)
 // countersteered ones included (the camber force holds them).
 TEST(MapSolver, UnsolvableRegionIsLabelledAndTheRestIsSolved) {
     const auto v = default_bike();
-    const MapGrid grid{range_rad(30.0, 65.0, 5.0), range_rad(-2.0, 4.0, 1.0)};
+    const MapGrid grid = MapGrid::roll_by_steer(range_rad(30.0, 65.0, 5.0), range_rad(-2.0, 4.0, 1.0));
     const std::vector<PointResult> map = solver::solve_map(v, grid, {});
     ASSERT_EQ(map.size(), grid.size());
     const auto scale = zero_scales(map);
@@ -74,7 +74,7 @@ TEST(MapSolver, UnsolvableRegionIsLabelledAndTheRestIsSolved) {
 // Any split of the rows over threads gives the same numbers, bit for bit.
 TEST(MapSolver, ResultsDoNotDependOnTheThreadCount) {
     const auto v = default_bike();
-    const MapGrid grid{range_rad(5.0, 40.0, 5.0), range_rad(-1.0, 6.0, 0.5)};
+    const MapGrid grid = MapGrid::roll_by_steer(range_rad(5.0, 40.0, 5.0), range_rad(-1.0, 6.0, 0.5));
     solver::MapOptions one, three;
     one.threads = 1;
     three.threads = 3;
@@ -94,7 +94,7 @@ TEST(MapSolver, ResultsDoNotDependOnTheThreadCount) {
 // the fixed-point scheme does not, so they agree to ~1e-9: 1e-8 relative.
 TEST(MapMethods, NewtonSolvesWhatFixedPointSolvesAndTheyAgree) {
     const auto v = default_bike();
-    const MapGrid grid{range_rad(5.0, 65.0, 10.0), range_rad(-2.0, 6.0, 1.0)};
+    const MapGrid grid = MapGrid::roll_by_steer(range_rad(5.0, 65.0, 10.0), range_rad(-2.0, 6.0, 1.0));
     solver::MapOptions newton, fixed_point;
     fixed_point.point.method = solver::SolveMethod::fixed_point;
     const auto n = solver::solve_map(v, grid, newton);
