@@ -76,7 +76,7 @@ TEST(BadInputAngles, EightyNineAndSixtyDegreesStayValid) {
     for (const char* roll : {"89", "60", "-89"}) {
         const auto r = steadyturn({"point", "--roll", roll, "--steer", "3", "--format", "csv"});
         EXPECT_EQ(r.exit_code, 0) << roll << ": " << r.err;
-        EXPECT_NE(r.out.find("," + std::string(roll) + ",3,"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find(std::string(",").append(roll).append(",3,")), std::string::npos) << r.out;
     }
     EXPECT_EQ(steadyturn({"point", "--roll", "35", "--steer", "60", "--format", "csv"}).exit_code, 0);
 }
@@ -296,7 +296,7 @@ TEST(BadInputLogs, NegativeOrOverflowingSpeedsNameFileLineAndColumn) {
         text += "3.1," + std::string(speed) + ",34.36,3.02,20\n";
         const std::string log = dir.write("lap.csv", text);
         expect_one_error_line(steadyturn({"compare", "--log", log}),
-                              {log + ":63:", "column 'speed' (2)", "'" + std::string(speed) + "'", "[0, 500] m/s"});
+                              {log + ":63:", "column 'speed' (2)", std::string("'").append(speed).append("'"), "[0, 500] m/s"});
     }
 }
 

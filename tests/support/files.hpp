@@ -9,8 +9,12 @@
 
 namespace steadyturn::test {
 
+// Appended, not `+`: GCC 12 at -O3 warns falsely (-Warray-bounds) on the
+// temporaries of `std::string + const char*`.
 inline std::string source_path(const std::string& relative) {
-    return std::string(STEADYTURN_SOURCE_DIR) + "/" + relative;
+    std::string path(STEADYTURN_SOURCE_DIR);
+    path.append("/").append(relative);
+    return path;
 }
 
 inline std::string read_text(const std::string& path) {

@@ -4,12 +4,13 @@
 
 #include <string>
 
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace steadyturn::test {
 
 inline std::string shared_tir(const std::string& name) {
-    return std::string(STEADYTURN_SOURCE_DIR) + "/../shared/tir/" + name;
+    return source_path("../shared/tir/" + name);
 }
 
 inline const char* const kBookTir = "PacejkaBook_Defaults.tir";            // FITTYP 61, symmetric
