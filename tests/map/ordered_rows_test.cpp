@@ -54,7 +54,7 @@ TEST(OrderedRows, HoldsAtMostWindowPlusThreadsRows) {
         kRows, kThreads,
         [&](std::size_t row, std::string& text) {
             if (row == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-            text = "x";
+            text.assign(1, 'x');  // not = "x": GCC 12 warns falsely (-Wstringop-overflow) on that
             const std::size_t held = ++produced - consumed;
             std::size_t most = most_held;
             while (held > most && !most_held.compare_exchange_weak(most, held)) {
