@@ -376,6 +376,9 @@ std::string unused_name(const Spectrum& s, const std::string& name) {
 void carry_names(const Spectrum& previous, Spectrum& current) {
     const std::vector<int> old_reps = representatives(previous);
     const std::vector<int> new_reps = representatives(current);
+    // The names the rules gave this point on its own (spectrum()).
+    std::vector<std::string> by_rules;
+    for (const Mode& mode : current.modes) by_rules.push_back(mode.name);
     std::vector<bool> new_done(current.modes.size(), false);
     std::vector<bool> old_used(previous.modes.size(), false);
     for (const Assignment& a : assign(previous, current)) {
@@ -404,6 +407,16 @@ void carry_names(const Spectrum& previous, Spectrum& current) {
     // A generic name follows the kind of the mode it lands on.
     for (Mode& mode : current.modes) {
         if (generic(mode.name)) mode.name = oscillatory(mode) ? "oscillatory" : "real";
+    }
+    // A mode that continuity leaves generic takes the name the rules give it
+    // here when no mode holds that name: a mode the rules did not recognise
+    // at the sweep's first point (the wobble at 45° and 5 m/s, not yet
+    // steer-dominated) is named where they first do, as a point of its own
+    // is.
+    for (int c : new_reps) {
+        const std::string& rule = by_rules[c];
+        if (!generic(current.modes[c].name) || generic(rule) || find_mode(current, rule) != nullptr) continue;
+        name_pair(current, c, rule);
     }
 }
 

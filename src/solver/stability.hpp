@@ -40,7 +40,9 @@ StabilityPoint stability_straight(const vehicle::Vehicle& v, double speed_mps, d
 
 // The root locus at fixed roll (0: straight running) over `speeds_mps`; the
 // names of the first point with a spectrum are carried to the next by
-// eigenvector continuity (dynamics::carry_names), never re-derived.
+// eigenvector continuity (dynamics::carry_names); a mode that continuity
+// leaves generic takes the rules' name at a point only when no mode holds
+// that name there.
 std::vector<StabilityPoint> root_locus(const vehicle::Vehicle& v, double roll_rad,
                                        const std::vector<double>& speeds_mps, dynamics::Control control);
 

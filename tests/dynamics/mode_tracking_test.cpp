@@ -120,6 +120,28 @@ TEST(ModeNames, InPlaneRootsAreNeverCastor) {
     EXPECT_GT(castor->steer_roll_ratio, dynamics::kSteerDominated);
 }
 
+// A mode the rules do not recognise at a locus' first point is named where
+// they first do (dynamics::carry_names): on the default bike at 45° the pair
+// that becomes the wobble is not steer-dominated at 5 m/s (7.5 Hz, q = 1.5),
+// so continuity alone left it `oscillatory` along the whole locus, while a
+// point of its own at 20 m/s names it `wobble`. The locus and the point must
+// call the same eigenvalue the wobble (the same trim: equal to round-off).
+TEST(ModeNames, LocusNamesTheWobbleAsAPointOfItsOwnDoes) {
+    const vehicle::Vehicle v = io::load_vehicle_file(test::source_path("params/sport-touring-650.yaml")).vehicle;
+    const double roll = deg(45.0);
+    const auto locus = solver::root_locus(v, roll, speeds(5.0, 20.0, 1.0), dynamics::Control::free);
+    solver::TrimTarget target;
+    target.roll_rad = roll;
+    target.speed_mps = 20.0;
+    const solver::StabilityPoint point = solver::stability_at_trim(v, target, dynamics::Control::free);
+    const dynamics::Mode* alone = dynamics::find_mode(point.spectrum, "wobble");
+    ASSERT_NE(alone, nullptr);
+    ASSERT_TRUE(locus.back().has_spectrum());
+    const dynamics::Mode* along = dynamics::find_mode(locus.back().spectrum, "wobble");
+    ASSERT_NE(along, nullptr) << "the 45° locus names no wobble at 20 m/s";
+    EXPECT_LT(std::abs(along->eigenvalue - alone->eigenvalue), 1e-9 * std::abs(alone->eigenvalue));
+}
+
 INSTANTIATE_TEST_SUITE_P(Loci, ModeTracking,
                          ::testing::Values(LocusCase{"DefaultBikeAt45", "params/sport-touring-650.yaml", 45.0},
                                            LocusCase{"Gsxr1000Upright", "params/sel2004-gsxr1000.yaml", 0.0}),
