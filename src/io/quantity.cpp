@@ -152,7 +152,11 @@ Quantity parse_quantity(std::string_view text, std::string_view option) {
 }
 
 double parse_quantity_si(std::string_view text, std::string_view option, Dimension expected) {
-    const std::string wanted = "expected a " + std::string(dimension_name(expected)) + " with its unit (" +
+    const std::string_view name = dimension_name(expected);
+    // "an angle", "an acceleration", "a speed".
+    const bool vowel = std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+    const std::string_view article = vowel ? "an " : "a ";
+    const std::string wanted = "expected " + std::string(article) + std::string(name) + " with its unit (" +
                                unit_names(expected) + "), e.g. " + std::string(example(expected));
     const std::string_view t = trim_spaces(text);
     if (unit_start(t) == t.size()) throw quantity_error(option, text, wanted);

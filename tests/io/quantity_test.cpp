@@ -34,6 +34,11 @@ TEST(Quantity, BareNumbersAndWrongUnitsNameTheOption) {
     EXPECT_EQ(message("1e3", Dimension::speed), "--speed '1e3': expected a speed with its unit (m/s, km/h, mph), e.g. 40km/h");
     EXPECT_EQ(message("40m", Dimension::speed), "--speed '40m': expected a speed with its unit (m/s, km/h, mph), e.g. 40km/h");
     EXPECT_EQ(message("x km/h", Dimension::speed), "--speed 'x km/h': expected a finite number before the unit, got 'x'");
+    // The article follows the dimension's name.
+    EXPECT_EQ(message("30", Dimension::angle),
+              "--speed '30': expected an angle with its unit (deg, rad), e.g. 35deg");
+    EXPECT_EQ(message("0.7", Dimension::acceleration).rfind("--speed '0.7': expected an acceleration with its unit", 0),
+              0u);
 }
 
 TEST(TrimTarget, CompactFormInEitherOrder) {
