@@ -11,6 +11,7 @@
 namespace steadyturn::dynamics {
 
 struct LoadGuess;
+struct StateRate;
 
 struct LoadSolve {
     Kinematics<double> kinematics;
@@ -28,9 +29,23 @@ struct LoadSolve {
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve);
 
+// solve.kinematics alone: false when the configuration has no pitch root.
+bool solve_kinematics(const Model& m, const StateVector& x, LoadSolve& solve);
+
 // The same from solve.kinematics, already set (A's routes: the values of
 // their own differentiated kinematics, the pose at its polished pitch).
 bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool jacobian_at_solution,
                                  LoadSolve& solve);
+
+// The same from solve.kinematics with `chord`, the factorised Jacobian of a
+// nearby state, as Newton's matrix throughout (chord steps from `guess`,
+// the same stopping test): no Jacobian is formed. Converges to the same
+// loads as a fresh Jacobian wherever the chord contracts (ρ(I − C⁻¹J) < 1);
+// false when a load step fails to shrink to half the one before it, or is
+// not finite (the caller then solves with a fresh Jacobian).
+bool solve_loads_on_chord(const Model& m, const LoadGuess& guess, const UnknownsLU& chord, LoadSolve& solve);
+
+// ẋ with what scales its lag rows, from a solve of the loads.
+StateRate state_rate_of(const Model& m, const LoadSolve& solve);
 
 }  // namespace steadyturn::dynamics

@@ -2,6 +2,8 @@
 
 #include "vehicle/rider_pose.hpp"
 
+#include "dynamics/load_solve.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -32,6 +34,33 @@ double kappa_for(const tyre::Tyre& t, double load_N, double longitudinal_N) {
 
 void put(StateVector& x, const StateLayout& L, Component c, double value) {
     if (L.has(c)) x[L.at(c)] = value;
+}
+
+// 2-norm of ẋ made dimensionless (the header's equilibrium_check).
+double check_norm(const Model& m, const StateRate& rate) {
+    const StateRate* e = &rate;
+    const vehicle::Vehicle& v = *m.vehicle;
+    const double g = v.gravity_mps2;
+    const double p = v.wheelbase_m;
+    const StateLayout& L = m.layout;
+    double sum = 0.0;
+    auto add = [&](Component c, double scale) {
+        if (!L.has(c)) return;
+        const double term = e->state_rate[L.at(c)] * scale;
+        sum += term * term;
+    };
+    add(kRoll, std::sqrt(p / g));
+    add(kSteer, std::sqrt(p / g));
+    add(kRollRateState, p / g);
+    add(kSteerRateState, p / g);
+    add(kYawRateState, p / g);
+    add(kForwardState, 1.0 / g);
+    add(kSidewaysState, 1.0 / g);
+    add(kRearSpinState, v.rear_wheel.tyre.geometry.outer_radius_m / g);
+    add(kFrontSpinState, v.front_wheel.tyre.geometry.outer_radius_m / g);
+    add(kRearLag, e->relaxation_length_m[0] / e->contact_speed_mps[0]);
+    add(kFrontLag, e->relaxation_length_m[1] / e->contact_speed_mps[1]);
+    return std::sqrt(sum);
 }
 
 }  // namespace
@@ -70,14 +99,39 @@ RelativeEquilibrium relative_equilibrium(const vehicle::Vehicle& v, const solver
     return equilibrium_of(make_model(v, control, p.steer_torque_Nm, p.drive_torque_Nm, p.steer_rad, p.rider_inside), p);
 }
 
-double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p) {
+bool CheckChord::covers(const solver::PointResult& p) const {
+    return valid_ && p.roll_rad == roll_rad_ && p.rider_inside == rider_inside_ &&
+           std::abs(p.steer_rad - steer_rad_) <= steer_span_rad_ &&
+           std::abs(std::log(p.speed_mps) - log_speed_) <= log_speed_span_;
+}
+
+void CheckChord::keep(const UnknownsLU& lu, const solver::PointResult& p) {
+    lu_ = lu;
+    valid_ = true;
+    roll_rad_ = p.roll_rad;
+    steer_rad_ = p.steer_rad;
+    log_speed_ = std::log(p.speed_mps);
+    rider_inside_ = p.rider_inside;
+    ++fresh_jacobians;
+}
+
+double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p, CheckChord* chord) {
     const RelativeEquilibrium eq = equilibrium_of(
         make_model_unchecked(v, Control::free, p.steer_torque_Nm, p.drive_torque_Nm, p.steer_rad, p.rider_inside), p);
     // The turn's own loads start the load solve: it then needs one step.
     const LoadGuess guess{{p.rear.load_N, p.front.load_N},
                           {p.rear.longitudinal_force_N, p.front.longitudinal_force_N},
                           {p.rear.lateral_force_N, p.front.lateral_force_N}};
-    return equilibrium_check(eq.model, eq.state, &guess);
+    if (chord == nullptr) return equilibrium_check(eq.model, eq.state, &guess);
+    LoadSolve solve;
+    if (!solve_kinematics(eq.model, eq.state, solve)) return std::numeric_limits<double>::quiet_NaN();
+    if (!chord->covers(p) || !solve_loads_on_chord(eq.model, guess, chord->lu(), solve)) {
+        if (!solve_loads_from_kinematics(eq.model, &guess, false, solve)) {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+        chord->keep(solve.lu, p);
+    }
+    return check_norm(eq.model, state_rate_of(eq.model, solve));
 }
 
 RelativeEquilibrium straight_running(const vehicle::Vehicle& vehicle, double speed_mps, Control control) {
@@ -134,28 +188,7 @@ RelativeEquilibrium straight_running(const vehicle::Vehicle& vehicle, double spe
 double equilibrium_check(const Model& m, const StateVector& x, const LoadGuess* guess) {
     const std::optional<StateRate> e = state_rate(m, x, guess);
     if (!e) return std::numeric_limits<double>::quiet_NaN();
-    const vehicle::Vehicle& v = *m.vehicle;
-    const double g = v.gravity_mps2;
-    const double p = v.wheelbase_m;
-    const StateLayout& L = m.layout;
-    double sum = 0.0;
-    auto add = [&](Component c, double scale) {
-        if (!L.has(c)) return;
-        const double term = e->state_rate[L.at(c)] * scale;
-        sum += term * term;
-    };
-    add(kRoll, std::sqrt(p / g));
-    add(kSteer, std::sqrt(p / g));
-    add(kRollRateState, p / g);
-    add(kSteerRateState, p / g);
-    add(kYawRateState, p / g);
-    add(kForwardState, 1.0 / g);
-    add(kSidewaysState, 1.0 / g);
-    add(kRearSpinState, v.rear_wheel.tyre.geometry.outer_radius_m / g);
-    add(kFrontSpinState, v.front_wheel.tyre.geometry.outer_radius_m / g);
-    add(kRearLag, e->relaxation_length_m[0] / e->contact_speed_mps[0]);
-    add(kFrontLag, e->relaxation_length_m[1] / e->contact_speed_mps[1]);
-    return std::sqrt(sum);
+    return check_norm(m, *e);
 }
 
 }  // namespace steadyturn::dynamics

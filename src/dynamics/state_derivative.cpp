@@ -3,6 +3,7 @@
 #include "vehicle/rider_pose.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <unsupported/Eigen/AutoDiff>
@@ -22,6 +23,10 @@ using LoadMatrix = UnknownsMatrix;
 // of N is ~1e-16 of it).
 constexpr double kLoadStepTolerance = 1e-12;
 constexpr int kMaxLoadIterations = 60;
+// A chord whose load steps shrink less than this per step is given up for a
+// fresh Jacobian (a chord from 4° of steer away contracts by ≤ 0.1 on the
+// default bike; docs/map.md).
+constexpr double kChordContraction = 0.5;
 
 bool loads_enter_linearly(const vehicle::Vehicle& v) {
     // Only the rigid and linear laws are linear in N (MODEL.md §7); every
@@ -37,25 +42,44 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
 // Kinematics in double (they do not depend on z), the Newton on the loads
 // with chord steps (the Jacobian from the start), and the Jacobian at the
 // solution for the implicit-function step; all in double.
+bool solve_kinematics(const Model& m, const StateVector& x, LoadSolve& solve) {
+    return kinematics_into<double>(m, DynState<double>(x), solve.kinematics);
+}
+
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve) {
-    if (!kinematics_into<double>(m, DynState<double>(x), solve.kinematics)) return false;
+    if (!solve_kinematics(m, x, solve)) return false;
     return solve_loads_from_kinematics(m, guess, jacobian_at_solution, solve);
 }
 
+namespace {
+
+double weight_of(const Model& m) { return m.vehicle->total_mass_kg() * m.vehicle->gravity_mps2; }
+
+// The Newton start: the guess, or the static share of the weight.
+void start_loads(const Model& m, const LoadGuess* guess, Unknowns<double>& z) {
+    z.setZero();
+    z[kLoadRear] = z[kLoadFront] = 0.5 * weight_of(m);
+    if (guess != nullptr) {
+        z[kLoadRear] = guess->load_N[0];
+        z[kLoadFront] = guess->load_N[1];
+        z[kLongitudinalRear] = guess->longitudinal_N[0];
+        z[kLateralRear] = guess->lateral_N[0];
+        z[kLongitudinalFront] = guess->longitudinal_N[1];
+        z[kLateralFront] = guess->lateral_N[1];
+    }
+}
+
+double load_step_of(const Unknowns<double>& step) {
+    return std::max(std::abs(step[kLoadRear]), std::abs(step[kLoadFront]));
+}
+
+}  // namespace
+
 bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool jacobian_at_solution,
                                  LoadSolve& solve) {
-    const double weight_N = m.vehicle->total_mass_kg() * m.vehicle->gravity_mps2;
-    solve.z.setZero();
-    solve.z[kLoadRear] = solve.z[kLoadFront] = 0.5 * weight_N;
-    if (guess != nullptr) {
-        solve.z[kLoadRear] = guess->load_N[0];
-        solve.z[kLoadFront] = guess->load_N[1];
-        solve.z[kLongitudinalRear] = guess->longitudinal_N[0];
-        solve.z[kLateralRear] = guess->lateral_N[0];
-        solve.z[kLongitudinalFront] = guess->longitudinal_N[1];
-        solve.z[kLateralFront] = guess->lateral_N[1];
-    }
+    const double weight_N = weight_of(m);
+    start_loads(m, guess, solve.z);
     // The equations at z and their 15×15 Jacobian (dynamics/unknowns_jacobian.hpp),
     // the tyre laws evaluated once, with their ∂/∂N, for both.
     const LawsAtLoads laws = laws_at_loads(m, solve.kinematics, solve.z);
@@ -70,7 +94,7 @@ bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool ja
         solve.iterations = it + 1;
         // Affine equations: one step is the solution, and J is exact there.
         if (linear) return true;
-        const double load_step = std::max(std::abs(step[kLoadRear]), std::abs(step[kLoadFront]));
+        const double load_step = load_step_of(step);
         // Only J's load columns depend on z (the tyre laws' ∂/∂N): a fresh
         // Jacobian is those two columns at the new z.
         if (load_step <= kLoadStepTolerance * weight_N) {
@@ -95,6 +119,24 @@ bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool ja
 }
 
 
+
+bool solve_loads_on_chord(const Model& m, const LoadGuess& guess, const UnknownsLU& chord, LoadSolve& solve) {
+    const double weight_N = weight_of(m);
+    start_loads(m, &guess, solve.z);
+    double last_load_step = std::numeric_limits<double>::infinity();
+    for (int it = 0; it < kMaxLoadIterations; ++it) {
+        const Unknowns<double> step = -chord.solve(equations<double>(m, solve.kinematics, solve.z));
+        if (!step.allFinite()) return false;
+        solve.z += step;
+        solve.iterations = it + 1;
+        const double load_step = load_step_of(step);
+        // Even affine equations need the test: the chord is not their J.
+        if (load_step <= kLoadStepTolerance * weight_N) return true;
+        if (!(load_step <= kChordContraction * last_load_step)) return false;
+        last_load_step = load_step;
+    }
+    return false;
+}
 
 Model make_model(const vehicle::Vehicle& v, Control control, double steer_torque_Nm, double drive_torque_Nm,
                  double locked_steer_rad, double rider_inside) {
@@ -128,9 +170,6 @@ Model make_model_unchecked(const vehicle::Vehicle& v, Control control, double st
     return m;
 }
 
-namespace {
-
-// ẋ with what scales its lag rows, from a solve of the loads.
 StateRate state_rate_of(const Model& m, const LoadSolve& solve) {
     const Kinematics<double>& k = solve.kinematics;
     const Unknowns<double>& z = solve.z;
@@ -147,8 +186,6 @@ StateRate state_rate_of(const Model& m, const LoadSolve& solve) {
     }
     return out;
 }
-
-}  // namespace
 
 std::optional<StateRate> state_rate(const Model& m, const StateVector& x, const LoadGuess* guess) {
     LoadSolve solved;

@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "solver/arc_point.hpp"
 #include "solver/ordered_rows.hpp"
 
@@ -61,6 +62,17 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
     ArcOptions arc_options = options.point.arc;
     if (grid.axis == MapAxis::speed) arc_options.speed_low_side_as_needed = true;
     PrincipalArc arc(v, roll, arc_options);
+    // The relative-equilibrium check of each solved point, here with the
+    // row's load Jacobian as its chord (dynamics/relative_equilibrium.hpp).
+    PointOptions point_options = options.point;
+    point_options.relative_equilibrium_check = false;
+    dynamics::CheckChord check_chord;
+    const auto checked = [&](PointResult p) {
+        if (options.point.relative_equilibrium_check && p.status == PointStatus::solved) {
+            p.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, p, &check_chord);
+        }
+        return p;
+    };
     equilibrium::State predicted;
     // Speed rows: the speed Newton's (x, δ) start and its inverse Jacobian.
     ArcVector predicted_turn;
@@ -83,14 +95,14 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
         if (grid.axis == MapAxis::speed) {
             const bool has_prediction =
                 predict(log_speed, j, row, options.extrapolation_points, predicted_turn, turn);
-            row[j] = solve_speed_on_arc(v, arc, grid.speed_mps[j], options.point, carried, carried_augmented,
-                                        has_prediction ? &predicted_turn : nullptr);
+            row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, carried,
+                                                carried_augmented, has_prediction ? &predicted_turn : nullptr));
             continue;
         }
         const bool has_prediction =
             predict(grid.steer_rad, j, row, options.extrapolation_points, predicted, solution);
-        row[j] = solve_steer_on_arc(v, arc, grid.steer_rad[j], options.point, carried,
-                                    has_prediction ? &predicted : nullptr);
+        row[j] = checked(solve_steer_on_arc(v, arc, grid.steer_rad[j], point_options, carried,
+                                            has_prediction ? &predicted : nullptr));
     }
     if (grid.columns() > 0) row[0].residual_evaluations += arc.seed_evaluations();
 }

@@ -8,9 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
+#include "dynamics/relative_equilibrium.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/map_solver.hpp"
+#include "support/default_bike.hpp"
 #include "support/files.hpp"
 #include "support/reference_vehicles.hpp"
 
@@ -48,6 +51,108 @@ TEST(RelativeEquilibrium, EverySolvedPointOfTheDefaultMap) {
 TEST(RelativeEquilibrium, EverySolvedPointOfTheBenchmarkMap) {
     expect_every_solved_point_holds(test::benchmark_bicycle(), "benchmark bicycle");
 }
+
+// The map rows' check (dynamics::CheckChord): the load Jacobian of one
+// check is the chord of the next checks' load solves.
+namespace chord {
+
+std::vector<PointResult> row_at(const vehicle::Vehicle& v, double roll_deg) {
+    MapGrid g;
+    g.roll_rad = {test::deg(roll_deg)};
+    for (int j = 0; j <= 100; ++j) g.steer_rad.push_back(test::deg(1.0 + 0.05 * j));
+    return solve_map(v, g);
+}
+
+// Away from an equilibrium (the steer torque held 1 N·m off the turn's, so
+// that ẋ is of order 0.1 and the load solve must iterate) the chord's loads
+// converge to the fresh Jacobian's: the same check to 1e-9 relative, along
+// rows at low, middle and high roll, with the chord used for most points.
+TEST(RelativeEquilibriumChord, GivesTheFreshJacobiansCheckAwayFromEquilibrium) {
+    const vehicle::Vehicle v = test::default_bike();
+    for (const double roll_deg : {10.0, 30.0, 50.0}) {
+        dynamics::CheckChord c;
+        int points = 0;
+        for (PointResult p : row_at(v, roll_deg)) {
+            if (p.status != PointStatus::solved) continue;
+            ++points;
+            p.steer_torque_Nm += 1.0;
+            const double fresh = dynamics::relative_equilibrium_check(v, p);
+            const double on_chord = dynamics::relative_equilibrium_check(v, p, &c);
+            ASSERT_GT(fresh, 1e-3) << "the perturbed point is not an equilibrium";
+            EXPECT_NEAR(on_chord / fresh, 1.0, 1e-9) << roll_deg << " deg, steer " << p.steer_rad;
+        }
+        EXPECT_GT(points, 90) << roll_deg;
+        EXPECT_LT(c.fresh_jacobians, points / 5) << roll_deg << ": the chord was hardly used";
+    }
+}
+
+// At the map's own equilibria the chord's check is round-off like the
+// fresh one: below the 1e-9 of MODEL.md §12 at every point.
+TEST(RelativeEquilibriumChord, HoldsEveryPointOfAMapRow) {
+    const vehicle::Vehicle v = test::default_bike();
+    for (const double roll_deg : {10.0, 30.0, 50.0}) {
+        dynamics::CheckChord c;
+        for (const PointResult& p : row_at(v, roll_deg)) {
+            if (p.status != PointStatus::solved) continue;
+            EXPECT_LT(dynamics::relative_equilibrium_check(v, p, &c), 1e-9) << roll_deg << " " << p.steer_rad;
+        }
+    }
+}
+
+// The chord is used only near the point it was formed at: within 0.5° of
+// steer, a speed factor e^±0.1, the same roll and rider side.
+TEST(RelativeEquilibriumChord, CoversOnlyNearbyPointsOfTheSameRoll) {
+    const vehicle::Vehicle v = test::default_bike();
+    const std::vector<PointResult> row = row_at(v, 30.0);
+    const PointResult& p = row[50];
+    ASSERT_EQ(p.status, PointStatus::solved);
+    dynamics::CheckChord c;
+    EXPECT_FALSE(c.covers(p)) << "an empty chord covers nothing";
+    dynamics::relative_equilibrium_check(v, p, &c);
+    EXPECT_EQ(c.fresh_jacobians, 1);
+    EXPECT_TRUE(c.covers(p));
+    auto moved = [&](double steer_deg, double speed_factor, double roll_deg) {
+        PointResult q = p;
+        q.steer_rad += test::deg(steer_deg);
+        q.speed_mps *= speed_factor;
+        q.roll_rad += test::deg(roll_deg);
+        return c.covers(q);
+    };
+    EXPECT_TRUE(moved(0.45, 1.0, 0.0));
+    EXPECT_TRUE(moved(-0.45, 1.0, 0.0));
+    EXPECT_FALSE(moved(0.55, 1.0, 0.0));
+    EXPECT_TRUE(moved(0.0, std::exp(0.095), 0.0));
+    EXPECT_FALSE(moved(0.0, std::exp(-0.105), 0.0));
+    EXPECT_FALSE(moved(0.0, 1.0, 1e-6));
+    PointResult other_side = p;
+    other_side.rider_inside = -p.rider_inside + (p.rider_inside == 0.0 ? 1.0 : 0.0);
+    EXPECT_FALSE(c.covers(other_side));
+}
+
+// A chord that does not contract (here the benchmark bicycle's Jacobian,
+// whose masses are a third of the motorcycle's, at the same roll) is given
+// up: the check is then the fresh Jacobian's, bit for bit.
+TEST(RelativeEquilibriumChord, FallsBackToAFreshJacobianWhenTheChordDoesNotContract) {
+    const vehicle::Vehicle v = test::default_bike();
+    const vehicle::Vehicle bicycle = test::benchmark_bicycle();
+    const std::vector<PointResult> row = row_at(v, 30.0);
+    const std::vector<PointResult> bicycle_row = row_at(bicycle, 30.0);
+    const PointResult& p = row[50];
+    const PointResult& b = bicycle_row[50];
+    ASSERT_EQ(p.status, PointStatus::solved);
+    ASSERT_EQ(b.status, PointStatus::solved);
+    dynamics::CheckChord foreign(1e9, 1e9);  // spans that cover every point of the roll
+    dynamics::relative_equilibrium_check(bicycle, b, &foreign);
+    ASSERT_EQ(foreign.fresh_jacobians, 1);
+    PointResult off = p;
+    off.steer_torque_Nm += 1.0;
+    const double fresh = dynamics::relative_equilibrium_check(v, off);
+    const double on_chord = dynamics::relative_equilibrium_check(v, off, &foreign);
+    EXPECT_EQ(foreign.fresh_jacobians, 2) << "the foreign chord was kept";
+    EXPECT_EQ(on_chord, fresh);
+}
+
+}  // namespace chord
 
 }  // namespace
 }  // namespace steadyturn::solver
