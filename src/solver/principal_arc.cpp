@@ -248,7 +248,8 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             if (h < options_.min_step) return give_up();
             continue;
         }
-        if (iterations <= control.growth_iterations && refreshes == 0) {
+        const bool accurate_predictor = along && (y - y_predicted).norm() <= options_.growth_predictor_error * h;
+        if (refreshes == 0 && (iterations <= control.growth_iterations || accurate_predictor)) {
             h = std::min(h * options_.step_growth, options_.max_step);
         }
 

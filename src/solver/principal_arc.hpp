@@ -73,7 +73,14 @@ struct ArcOptions {
     //    grow to where the Hermite interpolant's error at mid-segment is
     //    1e-6–7e-5 of the scaled unknowns on the default bike at 5–57° (plain
     //    chord steps, 0.1 and 3: 1e-6–1e-4, with one and a half times the
-    //    residual evaluations).
+    //    residual evaluations). On this side the step also grows after a
+    //    corrector that did not re-linearise and landed within
+    //    `growth_predictor_error` × h of its predictor: above 100 km/h at
+    //    low roll the corrector takes five chord steps from a predictor only
+    //    2e-6 off (h = 0.011), and the steps then stayed there; with the
+    //    rule they grow to max_step, the arc to 250 km/h at 5° has 33 nodes
+    //    instead of 54, and the interpolant's error there is ≤ 1.4e-5
+    //    (it was ≤ 1e-6), still within the range above.
     //  - Towards lower speed: plain chord steps, 0.1 and 3. There the arc's
     //    walking-pace end and a tyre's saturation can lie within 0.02° of
     //    steer (−50° roll: the speed minimum at 17.87 km/h, δ = −23.95°, the
@@ -87,6 +94,7 @@ struct ArcOptions {
     };
     CorrectorControl towards_high_speed{true, 0.3, 4};
     CorrectorControl towards_low_speed{false, 0.1, 3};
+    double growth_predictor_error = 1e-3;
     double step_growth = 1.5;
     double step_shrink = 0.5;  // after a failed corrector
     // A corrector converges in this many chord iterations, or it

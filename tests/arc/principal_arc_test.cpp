@@ -317,5 +317,31 @@ TEST(PrincipalArc, SpeedNewtonGivesTheRegulaFalsiTurn) {
     EXPECT_LT(2 * newton_evaluations, regula_falsi_evaluations);
 }
 
+// Towards higher speed the step grows where the predictor is accurate
+// (ArcOptions::growth_predictor_error): at 5° of roll the arc above 100 km/h
+// takes long steps, and its Hermite interpolant stays within the design's
+// 1e-6–7e-5 of the arc at mid-segment (ArcOptions), checked against exact
+// solves at each mid-segment δ, far inside predictor_trust.
+TEST(PrincipalArc, StepsGrowWhereThePredictorIsAccurate) {
+    const vehicle::Vehicle v = default_bike();
+    solver::PrincipalArc arc(v, deg(5.0));
+    arc.cover_speed(250.0 / 3.6);
+    int fast_nodes = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
+        if (arc.node(i).speed_mps < 100.0 / 3.6) continue;
+        ++fast_nodes;
+        const solver::ArcVector y = arc.between(i, 0.5);
+        const equilibrium::State start = arc.unknowns(y);
+        const PointResult p = solver::solve_point(v, arc.roll_rad(), y[equilibrium::kSize], {}, &start);
+        ASSERT_EQ(p.status, PointStatus::solved) << i;
+        worst = std::max(worst, arc.distance(p.solution, start));
+    }
+    EXPECT_GT(arc.node(arc.size() - 1).speed_mps, 250.0 / 3.6);
+    // 34 nodes above 100 km/h with the iteration-count rule alone.
+    EXPECT_LE(fast_nodes, 16);
+    EXPECT_LT(worst, 7e-5);
+}
+
 }  // namespace
 }  // namespace steadyturn
