@@ -32,12 +32,12 @@ Outcome end_outcome(const ArcEnd& end) {
 }
 
 // The exact solve at δ from the arc's interpolant at (segment, θ).
-PointResult solve_at(const vehicle::Vehicle& v, const PrincipalArc& arc, std::size_t segment, double theta,
+PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t segment, double theta,
                      double steer_rad, const PointOptions& options, Jacobian& inverse) {
     const State start = arc.unknowns(arc.between(segment, theta));
     if (!inverse.allFinite()) {
         const bool next = theta > 0.5 && segment + 1 < arc.size();
-        inverse = arc.node(next ? segment + 1 : segment).inverse_jacobian;
+        inverse = arc.inverse_jacobian(next ? segment + 1 : segment);
     }
     return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
 }
@@ -50,7 +50,7 @@ PointResult solve_at(const vehicle::Vehicle& v, const PrincipalArc& arc, std::si
 // monotone along the arc, so that point is unique) and solving at that δ
 // gives an admissible turn of speed V*; empty otherwise. `inverse` (11 × 11)
 // and `augmented_inverse` in and out.
-std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, const PrincipalArc& arc,
+std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, PrincipalArc& arc,
                                                    std::size_t segment, double speed_mps, const PointOptions& options,
                                                    Jacobian& inverse, ArcMatrix& augmented_inverse,
                                                    const ArcVector* predicted, int& evaluations) {
@@ -79,7 +79,7 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, co
         augmented_inverse.setConstant(kNaN);
         return std::nullopt;
     }
-    if (!inverse.allFinite()) inverse = (crossing->second > 0.5 ? b : a).inverse_jacobian;
+    if (!inverse.allFinite()) inverse = arc.inverse_jacobian(crossing->second > 0.5 ? segment + 1 : segment);
     Jacobian tried = inverse;
     PointResult p = solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
     evaluations += p.residual_evaluations;

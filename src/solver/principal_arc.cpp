@@ -154,8 +154,14 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
     n.tangent = t.normalized();
     A->bottomRows<1>() = n.tangent.transpose();
     n.augmented_inverse = A->inverse();
-    n.inverse_jacobian = J.inverse();
+    n.jacobian = J;
     return n.augmented_inverse.allFinite();
+}
+
+const equilibrium::Jacobian& PrincipalArc::inverse_jacobian(std::size_t i) {
+    ArcNode& n = i < up_.size() ? up_[up_.size() - 1 - i] : down_[i - up_.size()];
+    if (!n.inverse_jacobian.allFinite()) n.inverse_jacobian = n.jacobian.inverse();
+    return n.inverse_jacobian;
 }
 
 bool PrincipalArc::step(int direction, int& evaluations) {

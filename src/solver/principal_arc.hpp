@@ -141,7 +141,9 @@ struct ArcNode {
     double pitch_rad = 0.0;
     ArcVector y;        // scaled (x, δ)
     ArcVector tangent;  // unit, in arc order (towards higher speed)
-    equilibrium::Jacobian inverse_jacobian;  // (∂r/∂x)⁻¹ at the node, for the exact solves' chord steps
+    equilibrium::Jacobian jacobian;          // ∂r/∂x at the node; its inverse: PrincipalArc::inverse_jacobian
+    // That inverse once formed (NaN until then).
+    equilibrium::Jacobian inverse_jacobian = equilibrium::Jacobian::Constant(kNaN);
     ArcMatrix augmented_inverse;             // A⁻¹ with the node's own tangent, for the corrector
     NoTurnReason reason = NoTurnReason::none;  // not none: the node is inadmissible and ends the arc
 };
@@ -185,6 +187,9 @@ public:
     const ArcNode& node(std::size_t i) const {
         return i < up_.size() ? up_[up_.size() - 1 - i] : down_[i - up_.size()];
     }
+    // (∂r/∂x)⁻¹ at node i, for the exact solves' chord steps: formed when
+    // first asked for (a map row asks at one or two of its arc's nodes).
+    const equilibrium::Jacobian& inverse_jacobian(std::size_t i);
     const ArcEnd& low_speed_end() const { return low_end_; }
     const ArcEnd& high_speed_end() const { return high_end_; }
 

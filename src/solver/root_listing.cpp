@@ -175,7 +175,7 @@ RootListing list_roots(const vehicle::Vehicle& v, double roll_rad, double steer_
     for (const auto& [segment, theta] : crossings(arc, steer_rad)) {
         const State start = arc.unknowns(arc.between(segment, theta));
         const std::size_t nearest = theta > 0.5 ? segment + 1 : segment;
-        collect.solve_from(start, arc.node(nearest).inverse_jacobian,
+        collect.solve_from(start, arc.inverse_jacobian(nearest),
                            segment < arc.seed_index() ? RootOrigin::arc_before_start : RootOrigin::arc_past_end);
     }
 
