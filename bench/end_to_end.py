@@ -42,7 +42,6 @@ UNREACHABLE = ["--speed", "75km/h", "--radius", "30m"]
 # Issue 12 "Targets".
 TARGET_SOLVED_PER_CPU_S = 200e3
 STRETCH_SOLVED_PER_CPU_S = 300e3
-SOLVER_FLOOR_US = 2.2  # the algorithm with glibc's libm, per point (issue 12)
 TARGET_THREAD_SPEEDUP = 1.8
 TARGET_PEAK_MB = 64
 TARGET_HARD_RATIO = 2.0
@@ -113,8 +112,7 @@ def main():
         out = os.path.join(tmp, "map.csv")
         one, per_point_200, rate = map_rate(binary, "200x200 roll x steer map", GRID_200, out, options.repeat)
         print(f"  target >= {TARGET_SOLVED_PER_CPU_S / 1e3:.0f} k (stretch {STRETCH_SOLVED_PER_CPU_S / 1e3:.0f} k): "
-              f"{verdict(rate, TARGET_SOLVED_PER_CPU_S)}; solver floor {SOLVER_FLOOR_US} us/point "
-              f"({1e3 / SOLVER_FLOOR_US:.0f} k/s) before any output")
+              f"{verdict(rate, TARGET_SOLVED_PER_CPU_S)} (where the time goes and the floors: docs/map.md)")
 
         two = [run_map(binary, GRID_200, out, 2) for _ in range(options.repeat)]
         wall1 = statistics.median(r.wall_s for r in one)
