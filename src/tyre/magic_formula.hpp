@@ -228,7 +228,7 @@ template <class T>
 T mf_longitudinal_loss(const MagicFormulaParams& p, const T& slip_rad, const T& kappa) {
     using std::cos;
     const MFCombined& c = p.combined;
-    const T Bxa = T(c.rBx1 * cos(atan_of(T(c.rBx2 * kappa))));
+    const T Bxa = T(c.rBx1 * cos_of_atan(T(c.rBx2 * kappa)));
     return T(cos(T(c.Cxa * atan_of(T(Bxa * slip_rad)))));
 }
 
@@ -238,7 +238,7 @@ template <class T>
 T mf_lateral_loss(const MagicFormulaParams& p, const T& slip_rad, const T& kappa) {
     using std::cos;
     const MFCombined& c = p.combined;
-    const T Byk = T(c.rBy1 * cos(atan_of(T(c.rBy2 * (slip_rad - c.rBy3)))));
+    const T Byk = T(c.rBy1 * cos_of_atan(T(c.rBy2 * (slip_rad - c.rBy3))));
     return T(cos(T(c.Cyk * atan_of(T(Byk * kappa)))));
 }
 
@@ -276,7 +276,7 @@ TyreForces<T> magic_formula(const MagicFormulaParams& p, const T& slip_rad, cons
     // E_t of eq. (20) keeps β, not λ_t, also in (27) (MODEL.md §7).
     const T Mzt = T(-a.Dt * cos(mf_shape(p.aligning.Ct, a.Bt, a.Et, lam.lambda_t)) /
                     sqrt(T(1.0 + slip_rad * slip_rad)) * Fy_no_camber);  // (27)
-    const T Mzr = T(a.Dr * cos(atan_of(T(a.Br * lam.lambda_r))));        // (29)
+    const T Mzr = T(a.Dr * cos_of_atan(T(a.Br * lam.lambda_r)));         // (29)
     return {Fx, Fy, T(Mzt + Mzr)};
 }
 

@@ -164,7 +164,7 @@ T mf6_iso_Gxa(const MF6Params& p, const MF6Basic& b, const MF6Inputs<T>& in) {
     const T Cxa = T(c.RCX1);                                                                    // (4.E55)
     const T Exa = T(c.REX1 + c.REX2 * dfz);                                                     // (4.E56)
     const T SHxa = T(c.RHX1);                                                                   // (4.E57)
-    const T Bxa = T((c.RBX1 + c.RBX3 * in.gamma * in.gamma) * cos(atan_of(T(c.RBX2 * in.kappa))) *
+    const T Bxa = T((c.RBX1 + c.RBX3 * in.gamma * in.gamma) * cos_of_atan(T(c.RBX2 * in.kappa)) *
                     p.scaling.LXAL);                                                            // (4.E54)
     return mf6_weighting(Cxa, Bxa, Exa, SHxa, T(in.alpha + SHxa));                              // (4.E51)–(4.E53)
 }
@@ -183,12 +183,12 @@ MF6LateralWeighting<T> mf6_iso_Gyk(const MF6Params& p, const MF6Basic& b, const 
     const MF6Lateral& c = p.lateral;
     const T dfz = mf6_dfz(b, in.Fz);
     const T DVyk = T(muy * in.Fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * in.gamma) *
-                     cos(atan_of(T(c.RVY4 * in.alpha))));                                         // (4.E67)
+                     cos_of_atan(T(c.RVY4 * in.alpha)));                                         // (4.E67)
     const T SVyk = T(DVyk * sin(T(c.RVY5 * atan_of(T(c.RVY6 * in.kappa)))) * p.scaling.LVYKA);    // (4.E66)
     const T SHyk = T(c.RHY1 + c.RHY2 * dfz);                                                      // (4.E65)
     const T Eyk = T(c.REY1 + c.REY2 * dfz);                                                       // (4.E64)
     const T Cyk = T(c.RCY1);                                                                      // (4.E63)
-    const T Byk = T((c.RBY1 + c.RBY4 * in.gamma * in.gamma) * cos(atan_of(T(c.RBY2 * (in.alpha - c.RBY3)))) *
+    const T Byk = T((c.RBY1 + c.RBY4 * in.gamma * in.gamma) * cos_of_atan(T(c.RBY2 * (in.alpha - c.RBY3))) *
                     p.scaling.LYKA);                                                              // (4.E62)
     return {mf6_weighting(Cyk, Byk, Eyk, SHyk, T(in.kappa + SHyk)), SVyk};                        // (4.E59)–(4.E61)
 }

@@ -58,4 +58,16 @@ T atan_of(const T& x) {
     }
 }
 
+// cos(atan x) = 1/√(1 + x²), exactly: atan x lies in (−π/2, π/2), where
+// cos > 0. One square root for an arctangent and a cosine (Sharp 2004 eqs.
+// (23), (25), (29); Pacejka 2012 (4.E54), (4.E62), (4.E67)), and closer
+// to the exact value for large |x|, where cos(atan x) ≈ 1/x inherits atan's
+// rounding near π/2. At x = 0 it is 1 with slope 0, as cos(atan x). The
+// square root is found by argument-dependent lookup for an AutoDiffScalar.
+template <class T>
+T cos_of_atan(const T& x) {
+    using std::sqrt;
+    return T(1.0 / sqrt(T(1.0 + x * x)));
+}
+
 }  // namespace steadyturn::tyre

@@ -6,12 +6,14 @@
 // eqs. (23)–(31) read, and compared with magic_formula for exact equality
 // (values and every derivative) over slips, cambers, loads and κ that include
 // the (signed) zeros where the shortcuts act. The atan shortcut has its own
-// test against std::atan.
+// test against std::atan, and cos_of_atan (cos(atan x) as 1/√(1 + x²), which
+// both compositions use) its own against cos(atan x).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "support/autodiff.hpp"
@@ -40,7 +42,7 @@ tyre::TyreForces<T> composed_afresh(const MagicFormulaParams& p, const T& slip, 
     const tyre::MFCombinedLambdas<T> lam = tyre::combined_slip_lambdas(slip, a.SHr, k);
     const T Mzt = T(-a.Dt * cos(tyre::mf_shape(p.aligning.Ct, a.Bt, a.Et, lam.lambda_t)) /
                     sqrt(T(1.0 + slip * slip)) * Fy_no_camber);
-    const T Mzr = T(a.Dr * cos(tyre::atan_of(T(a.Br * lam.lambda_r))));
+    const T Mzr = T(a.Dr * tyre::cos_of_atan(T(a.Br * lam.lambda_r)));
     return {Fx, Fy, T(Mzt + Mzr)};
 }
 
@@ -104,6 +106,35 @@ TEST(AtanOf, ZeroIsReturnedWithItsSignAndDerivatives) {
     EXPECT_EQ(y.value(), 0.0);
     EXPECT_EQ(y.derivatives()[kSlip], 3.0);
     EXPECT_EQ(tyre::atan_of(1.0), std::atan(1.0));
+}
+
+// cos_of_atan, 1/√(1 + x²) for cos(atan x) (an exact identity): against
+// std::cos(std::atan(x)) to 4 ε absolute where |x| ≤ 10 (both rounded in
+// double; the composition's own error is its atan's, up to ulp(π/2)),
+// against the identity in long double to 2 ulp up to |x| = 1e6 (where
+// cos(atan x) itself loses digits: atan x rounds near π/2), and its
+// derivative against d/dx cos(atan x) = −x (1 + x²)^(−3/2) to 1e-15; at 0
+// the value 1 and the slope 0 exactly.
+TEST(CosOfAtan, IsTheCosineOfTheArctangentToRoundOff) {
+    const double ulp = std::numeric_limits<double>::epsilon();
+    for (int k = -60; k <= 60; ++k) {
+        for (const double sign : {-1.0, 1.0}) {
+            const double x = sign * std::pow(10.0, k / 10.0);
+            const double c = tyre::cos_of_atan(x);
+            const long double wide = 1.0L / std::sqrt(1.0L + static_cast<long double>(x) * x);
+            EXPECT_LE(std::abs(c - static_cast<double>(wide)), 2.0 * ulp * c) << x;
+            if (std::abs(x) <= 10.0) {
+                // Absolute: the composition's atan rounds to ulp(atan x) ≤ ulp(π/2).
+                EXPECT_LE(std::abs(c - std::cos(std::atan(x))), 4.0 * ulp) << x;
+            }
+            const Dual d = tyre::cos_of_atan(seeded(x, kSlip));
+            const double slope = -x * std::pow(1.0 + x * x, -1.5);
+            EXPECT_NEAR(d.derivatives()[kSlip], slope, 1e-15 * std::abs(slope)) << x;
+        }
+    }
+    const Dual at_zero = tyre::cos_of_atan(seeded(0.0, kSlip));
+    EXPECT_EQ(at_zero.value(), 1.0);
+    EXPECT_EQ(at_zero.derivatives()[kSlip], 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedTyres, MagicFormulaSharedTerms, ::testing::ValuesIn(kShippedMagicFormulaTyres),
