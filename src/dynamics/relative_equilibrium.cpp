@@ -37,8 +37,7 @@ void put(StateVector& x, const StateLayout& L, Component c, double value) {
 }
 
 // 2-norm of ẋ made dimensionless (the header's equilibrium_check).
-double check_norm(const Model& m, const StateRate& rate) {
-    const StateRate* e = &rate;
+double check_norm(const Model& m, const StateRate& e) {
     const vehicle::Vehicle& v = *m.vehicle;
     const double g = v.gravity_mps2;
     const double p = v.wheelbase_m;
@@ -46,7 +45,7 @@ double check_norm(const Model& m, const StateRate& rate) {
     double sum = 0.0;
     auto add = [&](Component c, double scale) {
         if (!L.has(c)) return;
-        const double term = e->state_rate[L.at(c)] * scale;
+        const double term = e.state_rate[L.at(c)] * scale;
         sum += term * term;
     };
     add(kRoll, std::sqrt(p / g));
@@ -58,8 +57,8 @@ double check_norm(const Model& m, const StateRate& rate) {
     add(kSidewaysState, 1.0 / g);
     add(kRearSpinState, v.rear_wheel.tyre.geometry.outer_radius_m / g);
     add(kFrontSpinState, v.front_wheel.tyre.geometry.outer_radius_m / g);
-    add(kRearLag, e->relaxation_length_m[0] / e->contact_speed_mps[0]);
-    add(kFrontLag, e->relaxation_length_m[1] / e->contact_speed_mps[1]);
+    add(kRearLag, e.relaxation_length_m[0] / e.contact_speed_mps[0]);
+    add(kFrontLag, e.relaxation_length_m[1] / e.contact_speed_mps[1]);
     return std::sqrt(sum);
 }
 
@@ -112,7 +111,7 @@ void CheckChord::keep(const UnknownsLU& lu, const solver::PointResult& p) {
     steer_rad_ = p.steer_rad;
     log_speed_ = std::log(p.speed_mps);
     rider_inside_ = p.rider_inside;
-    ++fresh_jacobians;
+    ++fresh_jacobians_;
 }
 
 double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p, CheckChord* chord) {

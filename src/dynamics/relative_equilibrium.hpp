@@ -42,7 +42,7 @@ double equilibrium_check(const Model& m, const StateVector& x, const LoadGuess* 
 // contracts; it is used only within `steer_span_rad` of steer and a factor
 // exp(±log_speed_span) of speed of the point it was formed at, at the same
 // roll and rider side, where its contraction ρ(I − C⁻¹J) measured ≤ 0.014
-// on the default bike at 10–50° of roll (docs/map.md). At an equilibrium
+// on the default bike at 10–50° of roll (docs/stability.md). At an equilibrium
 // the check is round-off, J⁻¹ r with r ~ 1e-16: the chord changes it by
 // that fraction ρ of itself. One vehicle per chord.
 class CheckChord {
@@ -57,10 +57,11 @@ public:
     bool covers(const solver::PointResult& p) const;
     void keep(const UnknownsLU& lu, const solver::PointResult& p);
     const UnknownsLU& lu() const { return lu_; }
-    // How many Jacobians were formed (for the tests and the benchmark).
-    int fresh_jacobians = 0;
+    // How many Jacobians were formed and kept (for the tests).
+    int fresh_jacobians() const { return fresh_jacobians_; }
 
 private:
+    int fresh_jacobians_ = 0;
     double steer_span_rad_, log_speed_span_;
     bool valid_ = false;
     UnknownsLU lu_;

@@ -25,7 +25,7 @@ constexpr double kLoadStepTolerance = 1e-12;
 constexpr int kMaxLoadIterations = 60;
 // A chord whose load steps shrink less than this per step is given up for a
 // fresh Jacobian (a chord from 4° of steer away contracts by ≤ 0.1 on the
-// default bike; docs/map.md).
+// default bike; docs/stability.md).
 constexpr double kChordContraction = 0.5;
 
 bool loads_enter_linearly(const vehicle::Vehicle& v) {
@@ -39,13 +39,13 @@ bool loads_enter_linearly(const vehicle::Vehicle& v) {
 
 }  // namespace
 
-// Kinematics in double (they do not depend on z), the Newton on the loads
-// with chord steps (the Jacobian from the start), and the Jacobian at the
-// solution for the implicit-function step; all in double.
 bool solve_kinematics(const Model& m, const StateVector& x, LoadSolve& solve) {
     return kinematics_into<double>(m, DynState<double>(x), solve.kinematics);
 }
 
+// Kinematics in double (they do not depend on z), the Newton on the loads
+// with chord steps (the Jacobian from the start), and the Jacobian at the
+// solution for the implicit-function step; all in double.
 bool solve_loads(const Model& m, const StateVector& x, const LoadGuess* guess, bool jacobian_at_solution,
                  LoadSolve& solve) {
     if (!solve_kinematics(m, x, solve)) return false;
@@ -117,8 +117,6 @@ bool solve_loads_from_kinematics(const Model& m, const LoadGuess* guess, bool ja
     }
     return false;
 }
-
-
 
 bool solve_loads_on_chord(const Model& m, const LoadGuess& guess, const UnknownsLU& chord, LoadSolve& solve) {
     const double weight_N = weight_of(m);

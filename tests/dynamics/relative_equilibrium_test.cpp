@@ -82,7 +82,7 @@ TEST(RelativeEquilibriumChord, GivesTheFreshJacobiansCheckAwayFromEquilibrium) {
             EXPECT_NEAR(on_chord / fresh, 1.0, 1e-9) << roll_deg << " deg, steer " << p.steer_rad;
         }
         EXPECT_GT(points, 90) << roll_deg;
-        EXPECT_LT(c.fresh_jacobians, points / 5) << roll_deg << ": the chord was hardly used";
+        EXPECT_LT(c.fresh_jacobians(), points / 5) << roll_deg << ": the chord was hardly used";
     }
 }
 
@@ -109,7 +109,7 @@ TEST(RelativeEquilibriumChord, CoversOnlyNearbyPointsOfTheSameRoll) {
     dynamics::CheckChord c;
     EXPECT_FALSE(c.covers(p)) << "an empty chord covers nothing";
     dynamics::relative_equilibrium_check(v, p, &c);
-    EXPECT_EQ(c.fresh_jacobians, 1);
+    EXPECT_EQ(c.fresh_jacobians(), 1);
     EXPECT_TRUE(c.covers(p));
     auto moved = [&](double steer_deg, double speed_factor, double roll_deg) {
         PointResult q = p;
@@ -143,12 +143,12 @@ TEST(RelativeEquilibriumChord, FallsBackToAFreshJacobianWhenTheChordDoesNotContr
     ASSERT_EQ(b.status, PointStatus::solved);
     dynamics::CheckChord foreign(1e9, 1e9);  // spans that cover every point of the roll
     dynamics::relative_equilibrium_check(bicycle, b, &foreign);
-    ASSERT_EQ(foreign.fresh_jacobians, 1);
+    ASSERT_EQ(foreign.fresh_jacobians(), 1);
     PointResult off = p;
     off.steer_torque_Nm += 1.0;
     const double fresh = dynamics::relative_equilibrium_check(v, off);
     const double on_chord = dynamics::relative_equilibrium_check(v, off, &foreign);
-    EXPECT_EQ(foreign.fresh_jacobians, 2) << "the foreign chord was kept";
+    EXPECT_EQ(foreign.fresh_jacobians(), 2) << "the foreign chord was kept";
     EXPECT_EQ(on_chord, fresh);
 }
 
