@@ -115,6 +115,18 @@ struct Kinematics {
 
 namespace eom_detail {
 
+// One wheel's places (0 rear, 1 front) among the unknowns z, the speeds and
+// the velocities (dynamics/motion.hpp).
+struct WheelSlots {
+    int load, longitudinal, lateral;  // z: N, S, F
+    int spin;                         // the speeds: ω_s
+    int omega, material;              // the velocities: the wheel's ω, its material point at P
+};
+inline constexpr std::array<WheelSlots, 2> kWheelSlots{{
+    {kLoadRear, kLongitudinalRear, kLateralRear, kRearSpin, kOmegaRearWheel, kRearMaterial},
+    {kLoadFront, kLongitudinalFront, kLateralFront, kFrontSpin, kOmegaFrontWheel, kFrontMaterial},
+}};
+
 inline const tyre::Tyre& tyre_of(const Model& m, int wheel) {
     return wheel == 0 ? m.vehicle->rear_wheel.tyre : m.vehicle->front_wheel.tyre;
 }
@@ -240,7 +252,6 @@ void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S, P>
     k.speeds = eom_detail::dependent_speeds(m, k.pose, k.partials, s);
     k.velocity = combine(k.partials, k.speeds);
     const std::array<int, 2> crown{kRearCrownCentre, kFrontCrownCentre};
-    const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
     const std::array<Component, 2> lag{kRearLag, kFrontLag};
     for (int i = 0; i < 2; ++i) {
         const WheelGeometry<P>& w = eom_detail::wheel_of(k.pose, i);
@@ -255,7 +266,7 @@ void kinematics_from_pose(const Model& m, const DynState<S>& x, Kinematics<S, P>
         k.contact_speed[i] = tyre::abs_of(u_c);
         k.slip[i] = -atan2_of(v_c, u_c);
         k.force_slip[i] = L.has(lag[i]) ? x[L.at(lag[i])] : k.slip[i];
-        k.kappa[i] = S(-k.velocity[material[i]].dot(w.heading) / k.contact_speed[i]);
+        k.kappa[i] = S(-k.velocity[eom_detail::kWheelSlots[i].material].dot(w.heading) / k.contact_speed[i]);
     }
 }
 
@@ -283,9 +294,10 @@ TyreLoad<S> tyre_load(const Model& m, const Kinematics<S, P>& k, const Unknowns<
     const tyre::Tyre& t = eom_detail::tyre_of(m, i);
     const vehicle::Wheel& wheel = i == 0 ? m.vehicle->rear_wheel : m.vehicle->front_wheel;
     const WheelGeometry<P>& w = eom_detail::wheel_of(k.pose, i);
-    const Z& load = z[i == 0 ? kLoadRear : kLoadFront];
-    const Z& longitudinal = z[i == 0 ? kLongitudinalRear : kLongitudinalFront];
-    const Z& lateral = z[i == 0 ? kLateralRear : kLateralFront];
+    const eom_detail::WheelSlots& slot = eom_detail::kWheelSlots[i];
+    const Z& load = z[slot.load];
+    const Z& longitudinal = z[slot.longitudinal];
+    const Z& lateral = z[slot.lateral];
     TyreLoad<S> out;
     S aligning = S(0.0);
     out.law_longitudinal = out.law_lateral = S(0.0);
@@ -299,7 +311,7 @@ TyreLoad<S> tyre_load(const Model& m, const Kinematics<S, P>& k, const Unknowns<
     }
     const Eigen::Vector3d z_down = Eigen::Vector3d::UnitZ();
     out.force = longitudinal * w.heading + lateral * w.lateral - load * z_down;
-    const double spin_sign = tyre::sgn(k.speeds[i == 0 ? kRearSpin : kFrontSpin]);
+    const double spin_sign = tyre::sgn(k.speeds[slot.spin]);
     out.moment = aligning * z_down - S((wheel.rolling_resistance * spin_sign) * load * w.rolling_radius) * w.axis;
     return out;
 }
@@ -387,7 +399,7 @@ Unknowns<S> equations(const Model& m, const Kinematics<S, P>& k, const Unknowns<
     const std::array<const TyreLoad<S>*, 2> loads{&rear_tyre, &front_tyre};
     const std::array<const Vec3<S>*, 2> material_rate{&a.rear_material_rate, &a.front_material_rate};
     for (int i = 0; i < 2; ++i) {
-        const int row = i == 0 ? kLongitudinalRear : kLongitudinalFront;
+        const int row = eom_detail::kWheelSlots[i].longitudinal;
         const WheelGeometry<P>& w = eom_detail::wheel_of(p, i);
         if (is_rigid(eom_detail::tyre_of(m, i))) {
             e[row] = material_rate[i]->dot(w.heading);

@@ -59,7 +59,7 @@ LawsByInputs laws_by_inputs(const Model& m, const Kinematics<DualQ>& k, const Un
         if (is_rigid(t)) continue;  // not read for a rigid tyre
         laws[i] = tyre::tyre_forces<DualTyre>(t, DualTyre(k.force_slip[i].value(), 3, 0),
                                               DualTyre(eom_detail::wheel_of(k.pose, i).camber.value(), 3, 1),
-                                              DualTyre(z[i == 0 ? kLoadRear : kLoadFront]),
+                                              DualTyre(z[eom_detail::kWheelSlots[i].load]),
                                               DualTyre(k.kappa[i].value(), 3, 2));
     }
     return laws;

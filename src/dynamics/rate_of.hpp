@@ -25,12 +25,11 @@ DynState<S> rate_of(const Model& m, const Kinematics<S, P>& k, const Unknowns<S>
     put(kFrontSpinState, z[kFrontSpin]);
     // MODEL.md §12: σ dλ′/dt = |u_c| (λ − λ′), σ at the current load.
     const std::array<Component, 2> lag{kRearLag, kFrontLag};
-    const std::array<int, 2> load{kLoadRear, kLoadFront};
     for (int i = 0; i < 2; ++i) {
         if (!L.has(lag[i])) continue;
         const tyre::Tyre& t = eom_detail::tyre_of(m, i);
         const WheelGeometry<P>& w = eom_detail::wheel_of(k.pose, i);
-        const S sigma = relaxation_length<S>(t, z[load[i]], S(w.camber), k.contact_speed[i]);
+        const S sigma = relaxation_length<S>(t, z[eom_detail::kWheelSlots[i].load], S(w.camber), k.contact_speed[i]);
         rate[L.at(lag[i])] = k.contact_speed[i] * (k.slip[i] - k.force_slip[i]) / sigma;
     }
     return rate;

@@ -173,14 +173,13 @@ StateRate state_rate_of(const Model& m, const LoadSolve& solve) {
     const Unknowns<double>& z = solve.z;
     StateRate out;
     out.state_rate = rate_of(m, k, z);
-    const tyre::Tyre* tyres[2] = {&m.vehicle->rear_wheel.tyre, &m.vehicle->front_wheel.tyre};
     for (int i = 0; i < 2; ++i) {
+        const tyre::Tyre& t = eom_detail::tyre_of(m, i);
         out.contact_speed_mps[i] = k.contact_speed[i];
-        const WheelGeometry<double>& w = i == 0 ? k.pose.rear : k.pose.front;
         out.relaxation_length_m[i] =
-            is_rigid(*tyres[i]) ? 0.0
-                                : relaxation_length<double>(*tyres[i], z[i == 0 ? kLoadRear : kLoadFront], w.camber,
-                                                            k.contact_speed[i]);
+            is_rigid(t) ? 0.0
+                        : relaxation_length<double>(t, z[eom_detail::kWheelSlots[i].load],
+                                                    eom_detail::wheel_of(k.pose, i).camber, k.contact_speed[i]);
     }
     return out;
 }
@@ -207,9 +206,10 @@ std::optional<Evaluation> evaluate(const Model& m, const StateVector& x, const L
         e.speed_rates[i] = solve->z[i];
     }
     for (int i = 0; i < 2; ++i) {
-        e.load_N[i] = solve->z[i == 0 ? kLoadRear : kLoadFront];
-        e.longitudinal_N[i] = solve->z[i == 0 ? kLongitudinalRear : kLongitudinalFront];
-        e.lateral_N[i] = solve->z[i == 0 ? kLateralRear : kLateralFront];
+        const eom_detail::WheelSlots& slot = eom_detail::kWheelSlots[i];
+        e.load_N[i] = solve->z[slot.load];
+        e.longitudinal_N[i] = solve->z[slot.longitudinal];
+        e.lateral_N[i] = solve->z[slot.lateral];
         e.slip_rad[i] = k.slip[i];
         e.kappa[i] = k.kappa[i];
         e.contact_speed_mps[i] = rate.contact_speed_mps[i];

@@ -25,9 +25,9 @@ void law_and_load_derivatives(const tyre::Tyre& t, const Kinematics<double>& k, 
 
 LawsAtLoads laws_at_loads(const Model& m, const Kinematics<double>& k, const Unknowns<double>& z) {
     LawsAtLoads out;
-    const std::array<int, 2> load{kLoadRear, kLoadFront};
     for (int i = 0; i < 2; ++i) {
-        law_and_load_derivatives(eom_detail::tyre_of(m, i), k, i, z[load[i]], out.value[i], out.d_load[i]);
+        law_and_load_derivatives(eom_detail::tyre_of(m, i), k, i, z[eom_detail::kWheelSlots[i].load], out.value[i],
+                                 out.d_load[i]);
     }
     return out;
 }
@@ -69,22 +69,21 @@ UnknownsMatrix unknowns_jacobian(const Model& m, const Kinematics<double>& k, co
 
     // Loads of each tyre: S c + F n − N ẑ at the material point (S, F here;
     // N in set_load_columns).
-    const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
-    const std::array<int, 2> longitudinal{kLongitudinalRear, kLongitudinalFront};
     for (int i = 0; i < 2; ++i) {
+        const eom_detail::WheelSlots& slot = eom_detail::kWheelSlots[i];
         const WheelGeometry<double>& w = eom_detail::wheel_of(p, i);
         for (int row = 0; row < kSpeedCount; ++row) {
-            const Vec3<double>& at = pv[row][material[i]];
-            J(row, longitudinal[i]) = at.dot(w.heading);
-            J(row, longitudinal[i] + 1) = at.dot(w.lateral);
+            const Vec3<double>& at = pv[row][slot.material];
+            J(row, slot.longitudinal) = at.dot(w.heading);
+            J(row, slot.lateral) = at.dot(w.lateral);
         }
         // Tyre rows: rolling without slip at acceleration level (the
         // material point's partials), or S − S_law(N), F − F_law(N).
-        const int row = longitudinal[i];
+        const int row = slot.longitudinal;
         if (is_rigid(eom_detail::tyre_of(m, i))) {
             for (int j = 0; j < kSpeedCount; ++j) {
-                J(row, j) = pv[j][material[i]].dot(w.heading);
-                J(row + 1, j) = pv[j][material[i]].dot(w.lateral);
+                J(row, j) = pv[j][slot.material].dot(w.heading);
+                J(row + 1, j) = pv[j][slot.material].dot(w.lateral);
             }
         } else {
             J(row, row) = 1.0;
@@ -111,24 +110,20 @@ void set_load_columns(const Model& m, const Kinematics<double>& k, const LawsAtL
     const vehicle::Vehicle& v = *m.vehicle;
     const PartialVelocities<double>& pv = k.partials;
     const Vec3<double> z_down = Vec3<double>::UnitZ();
-    const std::array<int, 2> material{kRearMaterial, kFrontMaterial};
-    const std::array<int, 2> wheel_omega{kOmegaRearWheel, kOmegaFrontWheel};
-    const std::array<int, 2> load{kLoadRear, kLoadFront};
-    const std::array<int, 2> longitudinal{kLongitudinalRear, kLongitudinalFront};
-    const std::array<int, 2> spin{kRearSpin, kFrontSpin};
     for (int i = 0; i < 2; ++i) {
+        const eom_detail::WheelSlots& slot = eom_detail::kWheelSlots[i];
         const vehicle::Wheel& wheel = i == 0 ? v.rear_wheel : v.front_wheel;
         const WheelGeometry<double>& w = eom_detail::wheel_of(k.pose, i);
         const tyre::TyreForces<double>& d_law = laws.d_load[i];
         const Vec3<double> moment_per_N =
-            d_law.Mz_Nm * z_down - (wheel.rolling_resistance * tyre::sgn(k.speeds[spin[i]])) * w.rolling_radius * w.axis;
-        J.col(load[i]).setZero();
+            d_law.Mz_Nm * z_down - (wheel.rolling_resistance * tyre::sgn(k.speeds[slot.spin])) * w.rolling_radius * w.axis;
+        J.col(slot.load).setZero();
         for (int row = 0; row < kSpeedCount; ++row) {
-            J(row, load[i]) = -pv[row][material[i]].dot(z_down) + pv[row][wheel_omega[i]].dot(moment_per_N);
+            J(row, slot.load) = -pv[row][slot.material].dot(z_down) + pv[row][slot.omega].dot(moment_per_N);
         }
         if (!is_rigid(eom_detail::tyre_of(m, i))) {
-            J(longitudinal[i], load[i]) = -d_law.Fx_N;
-            J(longitudinal[i] + 1, load[i]) = -d_law.Fy_N;
+            J(slot.longitudinal, slot.load) = -d_law.Fx_N;
+            J(slot.lateral, slot.load) = -d_law.Fy_N;
         }
     }
     // Fixed control: the steer row is δ̈ = 0.
