@@ -81,7 +81,8 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, Pr
     }
     if (!inverse.allFinite()) inverse = arc.inverse_jacobian(crossing->second > 0.5 ? segment + 1 : segment);
     Jacobian tried = inverse;
-    PointResult p = solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
+    PointResult p = s.configuration ? solve_point_in(v, *s.configuration, options, x, &tried)
+                                    : solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
     evaluations += p.residual_evaluations;
     p.residual_evaluations = 0;
     if (p.status != PointStatus::solved || !(std::abs(p.speed_mps / speed_mps - 1.0) < kSpeedTolerance_rel)) {

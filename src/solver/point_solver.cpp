@@ -121,7 +121,8 @@ void fill_solution(const vehicle::Vehicle& v, const vehicle::Configuration& c, c
 
 PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
                              const PointOptions& options, const equilibrium::State* warm_start,
-                             equilibrium::Jacobian* inverse_jacobian);
+                             equilibrium::Jacobian* inverse_jacobian,
+                             const vehicle::Configuration* configuration = nullptr);
 
 }  // namespace
 
@@ -137,6 +138,11 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
     PointResult p = solve_steer_on_arc(v, arc, steer_rad, options, inverse_jacobian);
     p.residual_evaluations += arc.seed_evaluations();
     return p;
+}
+
+PointResult solve_point_in(const vehicle::Vehicle& v, const vehicle::Configuration& c, const PointOptions& options,
+                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian) {
+    return solve_from_start(v, c.roll_rad, c.steer_rad, options, &warm_start, inverse_jacobian, &c);
 }
 
 PointResult unsolved_point(const vehicle::Vehicle& v, double roll_rad, double steer_rad, PointStatus status,
@@ -176,7 +182,7 @@ namespace {
 
 PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
                              const PointOptions& options, const equilibrium::State* warm_start,
-                             equilibrium::Jacobian* inverse_jacobian) {
+                             equilibrium::Jacobian* inverse_jacobian, const vehicle::Configuration* configuration) {
     using namespace equilibrium;
     PointResult out;
     out.roll_rad = roll_rad;
@@ -198,7 +204,9 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
         return out;
     };
     if (roll_rad == 0.0 && steer_rad == 0.0) return no_turn(NoTurnReason::straight_running);
-    const std::optional<vehicle::Configuration> c = vehicle::configure(v, roll_rad, steer_rad);
+    // The configuration: the caller's (solve_point_in), else formed here.
+    const std::optional<vehicle::Configuration> c =
+        configuration != nullptr ? std::optional(*configuration) : vehicle::configure(v, roll_rad, steer_rad);
     if (!c) return no_turn(NoTurnReason::no_pitch_root);
     fill_geometry(*c, out);
 

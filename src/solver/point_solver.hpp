@@ -56,6 +56,15 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
                         const PointOptions& options = {}, const equilibrium::State* warm_start = nullptr,
                         equilibrium::Jacobian* inverse_jacobian = nullptr);
 
+// solve_point from `warm_start` at a configuration of (φ, δ) = (c.roll_rad,
+// c.steer_rad) already formed: the one a speed Newton's root was evaluated
+// at (solver/arc_point.cpp), whose pitch root may differ from configure()'s
+// own in the last bits (it starts from another guess), so the root agrees
+// with solve_point's to round-off, not bit for bit. Newton's first residual
+// is then the one that root was accepted with, and nothing is solved twice.
+PointResult solve_point_in(const vehicle::Vehicle& v, const vehicle::Configuration& c, const PointOptions& options,
+                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian);
+
 // Whether solve_point answers (φ, δ) from the principal arc: φ ≠ 0 and at
 // least one tyre slips.
 bool on_principal_arc(const vehicle::Vehicle& v, double roll_rad, double steer_rad);

@@ -36,11 +36,13 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
     SpeedNewtonResult out;
     double pitch = pitch_guess_rad;  // the last pitch root, the next one's guess
     int linearisations = 0;
+    // The configuration of the last evaluation, and its δ.
+    std::optional<vehicle::Configuration> c;
     auto evaluate = [&](const ArcVector& z, ArcVector& F, ArcMatrix* J) {
         F.setConstant(kNaN);
         const double steer = z[kSteer];
         const State x = z.head<kSize>();
-        const std::optional<vehicle::Configuration> c = vehicle::configure(v, roll_rad, steer, pitch);
+        c = vehicle::configure(v, roll_rad, steer, pitch);
         if (!c) return;
         pitch = c->pitch_rad;
         if (J == nullptr) {
@@ -81,6 +83,10 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
     newton.chord_contraction = kChordContraction;
     const NewtonSummary s = quasi_newton_solve<kArcSize>(evaluate, out.z, newton, inverse);
     out.converged = s.status == NewtonStatus::converged;
+    // The root is the last point evaluated (quasi_newton_solve accepts a
+    // step only after evaluating it; a relinearisation at the root uses
+    // its δ again).
+    if (out.converged && c && c->steer_rad == out.z[kSteer]) out.configuration = c;
     out.residual_evaluations = s.residual_evaluations + linearisations;
     return out;
 }

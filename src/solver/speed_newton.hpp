@@ -14,8 +14,11 @@
 // polish to 1e-13, so |V/V* − 1| < 1e-13). Whether its root is the arc's
 // first crossing of V* is for the caller to check (solver/arc_point.cpp).
 
+#include <optional>
+
 #include "solver/principal_arc.hpp"
 #include "solver/quasi_newton.hpp"
+#include "vehicle/configuration.hpp"
 #include "vehicle/vehicle.hpp"
 
 namespace steadyturn::solver {
@@ -24,6 +27,10 @@ struct SpeedNewtonResult {
     bool converged = false;
     ArcVector z = ArcVector::Constant(kNaN);  // (x, δ)
     int residual_evaluations = 0;            // a linearisation counts two (it holds the δ difference)
+    // The configuration at the root's δ its last residual was evaluated
+    // with (when converged): the solve at that δ starts there
+    // (solve_point_in), with no second pitch root.
+    std::optional<vehicle::Configuration> configuration;
 };
 
 // `start` (x, δ) near the turn; `pitch_guess_rad` the pitch near it (warm

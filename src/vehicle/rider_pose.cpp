@@ -1,5 +1,7 @@
 #include "vehicle/rider_pose.hpp"
 
+#include <array>
+
 namespace steadyturn::vehicle {
 
 double inside_sign(const Vehicle& v, double roll_rad, double steer_rad) {
@@ -42,7 +44,8 @@ RigidBody posed_rider(const Rider& rider, double inside) {
 
 RigidBody rear_frame_body(const Vehicle& v, double inside) {
     if (!v.rider) return v.rear_frame;
-    return combine({v.rear_frame, posed_rider(*v.rider, inside)});
+    const std::array<RigidBody, 2> parts{v.rear_frame, posed_rider(*v.rider, inside)};
+    return combine(parts);
 }
 
 }  // namespace steadyturn::vehicle

@@ -4,7 +4,7 @@
 
 namespace steadyturn::vehicle {
 
-RigidBody combine(const std::vector<RigidBody>& parts) {
+RigidBody combine(std::span<const RigidBody> parts) {
     RigidBody total;
     for (const auto& part : parts) {
         total.mass_kg += part.mass_kg;

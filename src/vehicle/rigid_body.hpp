@@ -3,7 +3,7 @@
 // steer, world axes (x forward, y right, z down), origin at the rear contact.
 
 #include <Eigen/Dense>
-#include <vector>
+#include <span>
 
 namespace steadyturn::vehicle {
 
@@ -17,7 +17,9 @@ struct RigidBody {
 
 // Combines parts (frame, engine, rider, ...) into one body: total mass, common
 // mass centre, and the inertia about it by the parallel-axis theorem,
-// I = Σ [I_i + m_i (|d_i|² 1 − d_i d_iᵀ)], d_i = c_i − c.
-RigidBody combine(const std::vector<RigidBody>& parts);
+// I = Σ [I_i + m_i (|d_i|² 1 − d_i d_iᵀ)], d_i = c_i − c. A span: every
+// configuration combines the rear frame with the posed rider, and a
+// vector there cost an allocation each time.
+RigidBody combine(std::span<const RigidBody> parts);
 
 }  // namespace steadyturn::vehicle

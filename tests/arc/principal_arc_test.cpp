@@ -15,6 +15,7 @@
 #include "solver/arc_point.hpp"
 #include "solver/map_solver.hpp"
 #include "solver/point_solver.hpp"
+#include "solver/speed_newton.hpp"
 #include "solver/trim.hpp"
 #include "support/files.hpp"
 #include "support/point_compare.hpp"
@@ -315,6 +316,61 @@ TEST(PrincipalArc, SpeedNewtonGivesTheRegulaFalsiTurn) {
     // The Newton route is the one taken (the regula falsi needs ~6 solves a
     // point): an upper bound on its effort, half the other's.
     EXPECT_LT(2 * newton_evaluations, regula_falsi_evaluations);
+}
+
+// The speed Newton's root is solved at its δ from the configuration its
+// last residual was evaluated with (SpeedNewtonResult::configuration,
+// solver::solve_point_in): that residual already met the stopping test, so
+// Newton at fixed δ takes no step (zero iterations, one residual), and the
+// turn is solve_point's from the same start, which forms its own pitch root
+// (1e-12: both are polished to ‖r‖ < 1e-13). At 10°, 35° and 50° of roll and
+// 30–150 km/h, each from the arc's interpolant at the crossing of the node
+// speeds, as a map row's first point is.
+TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
+    const vehicle::Vehicle v = default_bike();
+    int checked = 0;
+    for (const double roll_deg : {10.0, 35.0, 50.0}) {
+        solver::PrincipalArc arc(v, deg(roll_deg));
+        for (double kmh = 30.0; kmh <= 150.0 + 1e-9; kmh += 20.0) {
+            const double speed = kmh / 3.6;
+            arc.cover_speed(speed);
+            std::size_t segment = arc.size();
+            for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
+                if (arc.node(i).speed_mps < speed && arc.node(i + 1).speed_mps >= speed) {
+                    segment = i;
+                    break;
+                }
+            }
+            if (segment == arc.size()) continue;
+            const solver::ArcNode& a = arc.node(segment);
+            const solver::ArcNode& b = arc.node(segment + 1);
+            solver::ArcVector start = arc.between(segment, (speed - a.speed_mps) / (b.speed_mps - a.speed_mps));
+            start.head<equilibrium::kSize>() = arc.unknowns(start);
+            solver::ArcMatrix inverse = solver::ArcMatrix::Constant(kNaN);
+            const solver::SpeedNewtonResult s =
+                solver::solve_speed_newton(v, arc.roll_rad(), speed, start, a.pitch_rad, solver::ArcOptions{}, inverse);
+            const std::string where = std::to_string(roll_deg) + " deg, " + std::to_string(kmh) + " km/h";
+            ASSERT_TRUE(s.converged) << where;
+            ASSERT_TRUE(s.configuration.has_value()) << where;
+            const double steer = s.z[equilibrium::kSize];
+            EXPECT_EQ(s.configuration->steer_rad, steer) << where;
+            const equilibrium::State x = s.z.head<equilibrium::kSize>();
+            const PointResult in = solver::solve_point_in(v, *s.configuration, {}, x, nullptr);
+            const PointResult fresh = solver::solve_point(v, arc.roll_rad(), steer, {}, &x);
+            ASSERT_EQ(in.status, PointStatus::solved) << where;
+            ASSERT_EQ(fresh.status, PointStatus::solved) << where;
+            EXPECT_EQ(in.pitch_rad, s.configuration->pitch_rad) << where;  // the geometry is the one given
+            EXPECT_EQ(in.iterations, 0) << where;
+            EXPECT_EQ(in.residual_evaluations, 1) << where;
+            EXPECT_NEAR(in.speed_mps / speed - 1.0, 0.0, 1e-12) << where;
+            EXPECT_NEAR(in.speed_mps / fresh.speed_mps - 1.0, 0.0, 1e-12) << where;
+            EXPECT_NEAR(in.radius_m / fresh.radius_m - 1.0, 0.0, 1e-12) << where;
+            EXPECT_NEAR(in.steer_torque_Nm, fresh.steer_torque_Nm, 1e-12 * std::abs(fresh.steer_torque_Nm) + 1e-12)
+                << where;
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 15);
 }
 
 // Towards higher speed the step grows where the predictor is accurate

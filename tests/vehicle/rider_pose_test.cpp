@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "support/default_bike.hpp"
@@ -51,7 +52,8 @@ TEST(RiderPose, ZeroPoseEqualsTheMergedBody) {
     ASSERT_TRUE(with_rider.rider.has_value());
     ASSERT_EQ(with_rider.rider->pose.lean_in_rad, 0.0);
     vehicle::Vehicle merged = with_rider;
-    merged.rear_frame = vehicle::combine({with_rider.rear_frame, with_rider.rider->body});
+    const std::array<vehicle::RigidBody, 2> parts{with_rider.rear_frame, with_rider.rider->body};
+    merged.rear_frame = vehicle::combine(parts);
     merged.rider.reset();
     for (const auto& [roll, steer] : kPoints_deg) {
         const PointResult a = solver::solve_point(with_rider, deg(roll), deg(steer));
