@@ -10,15 +10,14 @@ namespace {
 const Eigen::Vector3d kDown = Eigen::Vector3d::UnitZ();
 const Eigen::Vector3d kRight = Eigen::Vector3d::UnitY();
 
-// Pitch root search: the secant method on f(μ) = P_f(μ)·ẑ, which is nearly
-// linear in μ (a rotation of the front contact about the rear one), so it
-// converges in a few evaluations of f, each costing two contact points. The
-// root is within a few degrees of zero for any real geometry; the bound only
-// stops a runaway.
+// Pitch root search: Newton's method on f(μ) = P_f(μ)·ẑ − P_r(μ)·ẑ with its
+// exact slope (front_contact_height), each step costing two contact points.
+// f is nearly linear in μ (a rotation of the front contact about the rear
+// one): from a neighbouring turn's pitch, 1e-10 rad off, one step meets the
+// tolerance (the secant it replaces needed three, its second point 1e-3 rad
+// away). The root is within a few degrees of zero for any real geometry;
+// the bound only stops a runaway.
 constexpr double kPitchTolerance_m = 1e-14;
-// Second point of the secant: a pitch change small against the root's
-// distance from a guess of 0, large against round-off in f.
-constexpr double kPitchSecantStep_rad = 1e-3;
 constexpr double kPitchSearchLimit_rad = 0.5;
 constexpr int kPitchMaxIterations = 50;
 
@@ -88,14 +87,25 @@ Eigen::Matrix3d rear_rotation_at(const FixedParts& fixed, double pitch) {
 }
 
 // The pitch equation's residual (MODEL.md §3 step 4): the height of the front
-// contact above the rear one, P_f·ẑ − P_r·ẑ, without the rest of the pose.
-double front_contact_height(const Vehicle& v, const FixedParts& fixed, double pitch) {
+// contact above the rear one, P_f·ẑ − P_r·ẑ, without the rest of the pose;
+// and its slope in μ.
+struct ContactHeight {
+    double height_m;
+    double slope_m_per_rad;
+};
+
+ContactHeight front_contact_height(const Vehicle& v, const FixedParts& fixed, double pitch) {
     const Eigen::Matrix3d rotation = rear_rotation_at(fixed, pitch);
     const Eigen::Vector3d rear =
         contact_point(rotation * fixed.rear_centre, rotation * kRight, v.rear_wheel.tyre.geometry);
     const Eigen::Vector3d front = contact_point(rotation * fixed.front_centre, rotation * fixed.front_spin_axis,
                                                 v.front_wheel.tyre.geometry);
-    return front.z() - rear.z();
+    // Each contact is the lowest point of its torus, so (envelope theorem)
+    // its height moves as the wheel's material point there does: the pitch
+    // turns the frame about a = Rx(φ) ŷ (∂/∂μ Rx(φ) Ry(μ) X = a × Rx(φ) Ry(μ) X),
+    // and d(P_f·ẑ − P_r·ẑ)/dμ = ẑ·(a × (P_f − P_r)).
+    const Eigen::Vector3d axis = fixed.roll * kRight;
+    return {front.z() - rear.z(), kDown.dot(axis.cross(front - rear))};
 }
 
 // Everything that follows from (φ, δ, μ).
@@ -150,22 +160,15 @@ Eigen::Vector3d Configuration::front_point(const Eigen::Vector3d& nominal) const
 
 namespace {
 
-// MODEL.md §3 step 4: μ, the root of P_f·ẑ = 0 nearest the guess, by the
-// secant method; empty when none is found.
+// MODEL.md §3 step 4: μ, the root of P_f·ẑ = 0 nearest the guess, by
+// Newton's method; empty when none is found.
 std::optional<double> pitch_root_of(const Vehicle& v, const FixedParts& fixed, double pitch_guess_rad) {
-    auto height = [&](double pitch) { return front_contact_height(v, fixed, pitch); };
-    double previous = pitch_guess_rad;
-    double f_previous = height(previous);
-    if (std::abs(f_previous) <= kPitchTolerance_m) return previous;
-    double pitch = pitch_guess_rad + kPitchSecantStep_rad;
+    double pitch = pitch_guess_rad;
     for (int i = 0; i < kPitchMaxIterations; ++i) {
-        const double f = height(pitch);
-        if (std::abs(f) <= kPitchTolerance_m) return pitch;
-        const double slope = (f - f_previous) / (pitch - previous);
-        if (!std::isfinite(slope) || slope == 0.0) break;
-        previous = pitch;
-        f_previous = f;
-        pitch -= f / slope;
+        const ContactHeight f = front_contact_height(v, fixed, pitch);
+        if (std::abs(f.height_m) <= kPitchTolerance_m) return pitch;
+        if (!std::isfinite(f.slope_m_per_rad) || f.slope_m_per_rad == 0.0) break;
+        pitch -= f.height_m / f.slope_m_per_rad;
         if (!std::isfinite(pitch) || std::abs(pitch) > kPitchSearchLimit_rad) break;
     }
     return std::nullopt;

@@ -11,6 +11,7 @@
 #include "solver/point_solver.hpp"
 #include "support/mirror.hpp"
 #include "support/reference_vehicles.hpp"
+#include "vehicle/configuration.hpp"
 
 namespace steadyturn {
 namespace {
@@ -155,6 +156,37 @@ TEST(DefaultBikeWarmStart, SameSolutionFromANeighbour) {
     ASSERT_EQ(warm.status, PointStatus::solved);
     EXPECT_NEAR(warm.speed_mps / cold.speed_mps - 1.0, 0.0, 1e-12);
     EXPECT_NEAR(warm.steer_torque_Nm / cold.steer_torque_Nm - 1.0, 0.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace steadyturn
+
+namespace steadyturn {
+namespace {
+
+// MODEL.md §3 step 4 on toroidal tyres: Newton's method on the contact
+// height with its envelope-theorem slope (vehicle/configuration.cpp) finds
+// one root from every guess a command gives it: 0 (`point`), a pitch a few
+// degrees off, and a neighbouring turn's pitch 1e-10 rad off (continuation).
+// Each root holds P_f·ẑ to the search's 1e-14 m, and they agree to 1e-13 rad
+// (the height's round-off over its slope, about a wheelbase).
+TEST(DefaultBikePitchRoot, OneRootFromEveryGuess) {
+    const auto v = test::default_bike();
+    for (const double roll : {-40.0, 5.0, 30.0, 57.0}) {
+        for (const double steer : {-3.0, 0.0, 1.0, 8.0, 30.0}) {
+            const std::optional<double> root = vehicle::pitch_root(v, deg(roll), deg(steer), 0.0);
+            ASSERT_TRUE(root.has_value()) << roll << " " << steer;
+            const auto c = vehicle::configure(v, deg(roll), deg(steer), *root);
+            ASSERT_TRUE(c.has_value());
+            EXPECT_EQ(c->pitch_rad, *root);  // a root is its own guess's answer
+            EXPECT_NEAR(c->front.contact_m.z(), 0.0, 1e-14) << roll << " " << steer;
+            for (const double guess : {*root - 0.05, *root + 0.05, *root - 1e-10, *root + 1e-10}) {
+                const std::optional<double> again = vehicle::pitch_root(v, deg(roll), deg(steer), guess);
+                ASSERT_TRUE(again.has_value()) << roll << " " << steer << " from " << guess;
+                EXPECT_NEAR(*again, *root, 1e-13) << roll << " " << steer << " from " << guess;
+            }
+        }
+    }
 }
 
 }  // namespace
