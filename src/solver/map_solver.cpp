@@ -13,10 +13,10 @@ namespace steadyturn::solver {
 namespace {
 
 // Lagrange's polynomial through the run of up to `points` solved points just
-// before j (MapOptions::extrapolation_points), evaluated at the grid's
-// value j (`axis`: its steers or speeds): a start O(hⁿ) from the root,
-// closer than the arc's interpolant. `value_of(point)` is what is
-// extrapolated. False when the point before j is not solved.
+// before j (MapOptions::extrapolation_points, or speed_extrapolation_points),
+// evaluated at the grid's value j (`axis`: its steers or speeds): a start
+// O(hⁿ) from the root, closer than the arc's interpolant. `value_of(point)`
+// is what is extrapolated. False when the point before j is not solved.
 template <class Vector, class ValueOf>
 bool predict(const std::vector<double>& axis, std::size_t j, const PointResult* row, int points, Vector& start,
              ValueOf&& value_of) {
@@ -94,7 +94,7 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
     for (std::size_t j = 0; j < grid.columns(); ++j) {
         if (grid.axis == MapAxis::speed) {
             const bool has_prediction =
-                predict(log_speed, j, row, options.extrapolation_points, predicted_turn, turn);
+                predict(log_speed, j, row, options.speed_extrapolation_points, predicted_turn, turn);
             row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, carried,
                                                 carried_augmented, has_prediction ? &predicted_turn : nullptr));
             continue;

@@ -68,6 +68,14 @@ struct MapOptions {
     // crossing (ArcOptions::predictor_trust), else solved from the arc's
     // interpolant. 1: the arc's interpolant only, as `point`.
     int extrapolation_points = 6;
+    // Roll × speed maps: the same in ln V over (x, δ), through up to this
+    // many points. Their speed Newton starts ~1e-11 from the root, where its
+    // chord steps still need two or three residuals; eight points instead of
+    // six cut a 200 × 200 map's instructions by 14 % at 1.16 km/h steps and
+    // 17 % at 2.5 km/h, cost 2.7 % at 5 km/h, and change no status; on roll
+    // × steer rows seven or eight cost 2–4 % more than six (callgrind, whole
+    // process, docs/map.md).
+    int speed_extrapolation_points = 8;
     // Newton only: start each point with chord steps on the (inverse)
     // Jacobian the previous point of the row ended with (solve_point's
     // `inverse_jacobian`), linearising only when they stop contracting. One
