@@ -144,16 +144,18 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
     std::optional<ArcMatrix> A = augmented(n.x, n.steer_rad, n.pitch_rad, &J, evaluations);
     if (!A) return false;
     // Tangent: A t = e₁₂ with the previous tangent as the last row, so that
-    // t·t_previous = 1 > 0 keeps the sense of travel.
+    // t·t_previous = 1 > 0 keeps the sense of travel; t is the last column
+    // of A⁻¹.
     A->bottomRows<1>() = previous_tangent.transpose();
-    ArcVector e = ArcVector::Zero();
-    e[kSteer] = 1.0;
-    const Eigen::PartialPivLU<ArcMatrix> lu(*A);
-    const ArcVector t = lu.solve(e);
+    const ArcMatrix inverse = A->inverse();
+    const ArcVector t = inverse.col(kSteer);
     if (!t.allFinite() || t.norm() == 0.0) return false;
     n.tangent = t.normalized();
-    A->bottomRows<1>() = n.tangent.transpose();
-    n.augmented_inverse = A->inverse();
+    // The corrector's matrix has the node's own tangent as its last row:
+    // A + e₁₂ dᵀ with d = t̂ − t_previous, whose inverse is Sherman and
+    // Morrison's A⁻¹ − t (dᵀA⁻¹) / (1 + d·t); the denominator is t̂·t = ‖t‖.
+    const ArcVector d = n.tangent - previous_tangent;
+    n.augmented_inverse = inverse - (t / (1.0 + d.dot(t))) * (d.transpose() * inverse);
     n.jacobian = J;
     return n.augmented_inverse.allFinite();
 }

@@ -373,6 +373,40 @@ TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
     EXPECT_GE(checked, 15);
 }
 
+// Each node keeps the inverse of the corrector's matrix A = [∂r/∂x·S,
+// ∂r/∂δ; t̂ᵀ] with its own unit tangent t̂ as the last row, formed from the
+// tangent solve's inverse by Sherman and Morrison's update
+// (PrincipalArc::finish_node). Rebuilt from the node's ∂r/∂x, its tangent
+// (∂r/∂δ = −∂r/∂x·S t̂ₓ / t̂_δ, since the tangent is A's null direction) and
+// the arc's scales, A⁻¹A is the identity to 1e-9 (the matrices' entries span
+// 1e-3–1e3, so their products lose up to six of sixteen digits), and A⁻¹e₁₂
+// is t̂ itself. Every node of the arcs at 10°, 35° and 55°, 5–300 km/h.
+TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
+    const vehicle::Vehicle v = default_bike();
+    int nodes = 0;
+    for (const double roll_deg : {10.0, 35.0, 55.0}) {
+        solver::PrincipalArc arc(v, deg(roll_deg));
+        arc.cover_speed(5.0 / 3.6);
+        arc.cover_speed(300.0 / 3.6);
+        const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
+        for (std::size_t i = 0; i < arc.size(); ++i) {
+            const solver::ArcNode& n = arc.node(i);
+            if (std::abs(n.tangent[equilibrium::kSize]) < 1e-3) continue;  // ∂r/∂δ not recoverable so
+            const equilibrium::Jacobian scaled = n.jacobian * scale.asDiagonal();
+            solver::ArcMatrix A;
+            A.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = scaled;
+            A.topRightCorner<equilibrium::kSize, 1>() =
+                -scaled * n.tangent.head<equilibrium::kSize>() / n.tangent[equilibrium::kSize];
+            A.bottomRows<1>() = n.tangent.transpose();
+            const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
+            EXPECT_LT((n.augmented_inverse * A - solver::ArcMatrix::Identity()).cwiseAbs().maxCoeff(), 1e-9) << where;
+            EXPECT_LT((n.augmented_inverse.col(equilibrium::kSize) - n.tangent).norm(), 1e-12) << where;
+            ++nodes;
+        }
+    }
+    EXPECT_GT(nodes, 30);
+}
+
 // Towards higher speed the step grows where the predictor is accurate
 // (ArcOptions::growth_predictor_error): at 5° of roll the arc above 100 km/h
 // takes long steps, and its Hermite interpolant stays within the design's
