@@ -1,7 +1,7 @@
 #pragma once
 // The configuration of MODEL.md §3 at (φ, δ), templated on the scalar so that
 // the dynamic model can differentiate through it. The pitch root comes from
-// vehicle::configure() (the same secant search every command uses) and is
+// vehicle::configure() (the same Newton search every command uses) and is
 // made a differentiable function of (φ, δ) by one implicit-function step on
 // the contact height h(φ, δ, μ) = P_f·ẑ − P_r·ẑ.
 //

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "equilibrium/tyre_law_derivatives.hpp"
 
@@ -161,7 +162,8 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
 }
 
 const equilibrium::Jacobian& PrincipalArc::inverse_jacobian(std::size_t i) {
-    ArcNode& n = i < up_.size() ? up_[up_.size() - 1 - i] : down_[i - up_.size()];
+    // node(i)'s own mapping of the index, on this (non-const) arc.
+    ArcNode& n = const_cast<ArcNode&>(std::as_const(*this).node(i));
     if (!n.inverse_jacobian.allFinite()) n.inverse_jacobian = n.jacobian.inverse();
     return n.inverse_jacobian;
 }

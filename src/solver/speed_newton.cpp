@@ -36,7 +36,7 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
     SpeedNewtonResult out;
     double pitch = pitch_guess_rad;  // the last pitch root, the next one's guess
     int linearisations = 0;
-    // The configuration of the last evaluation, and its δ.
+    // The configuration of the last evaluation (at its δ, c->steer_rad).
     std::optional<vehicle::Configuration> c;
     auto evaluate = [&](const ArcVector& z, ArcVector& F, ArcMatrix* J) {
         F.setConstant(kNaN);
