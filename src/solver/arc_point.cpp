@@ -48,45 +48,40 @@ PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t s
 // root is the arc's point at its δ (δ's first crossing lies in this segment
 // and the root within predictor_trust of the interpolant there: δ is
 // monotone along the arc, so that point is unique) and solving at that δ
-// gives an admissible turn of speed V*; empty otherwise. `inverse` (11 × 11)
-// and `augmented_inverse` in and out.
+// gives an admissible turn of speed V*; empty otherwise. Its chord steps
+// use the segment's speed_inverse_between; `inverse` (11 × 11) in and out.
 std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, PrincipalArc& arc,
                                                    std::size_t segment, double speed_mps, const PointOptions& options,
-                                                   Jacobian& inverse, ArcMatrix& augmented_inverse,
-                                                   const ArcVector* predicted, int& evaluations) {
+                                                   Jacobian& inverse, const ArcVector* predicted, int& evaluations) {
     const ArcNode& a = arc.node(segment);
     const ArcNode& b = arc.node(segment + 1);
+    const double theta = (speed_mps - a.speed_mps) / (b.speed_mps - a.speed_mps);
     ArcVector start;
     if (predicted != nullptr && predicted->allFinite()) {
         start = *predicted;
     } else {
-        const double theta = (speed_mps - a.speed_mps) / (b.speed_mps - a.speed_mps);
         start = arc.between(segment, theta);
         start.head<equilibrium::kSize>() = arc.unknowns(start);
     }
+    ArcMatrix augmented_inverse = arc.speed_inverse_between(segment, theta, speed_mps);
     const SpeedNewtonResult s =
         solve_speed_newton(v, arc.roll_rad(), speed_mps, start, a.pitch_rad, options.arc, augmented_inverse);
     evaluations += s.residual_evaluations;
-    if (!s.converged) {
-        augmented_inverse.setConstant(kNaN);
-        return std::nullopt;
-    }
+    if (!s.converged) return std::nullopt;
     const double steer = s.z[equilibrium::kSize];
     const State x = s.z.head<equilibrium::kSize>();
     const auto crossing = arc.first_crossing(steer);
     if (!crossing || crossing->first != segment ||
         arc.distance(x, arc.unknowns(arc.between(crossing->first, crossing->second))) >= options.arc.predictor_trust) {
-        augmented_inverse.setConstant(kNaN);
         return std::nullopt;
     }
     if (!inverse.allFinite()) inverse = arc.inverse_jacobian(crossing->second > 0.5 ? segment + 1 : segment);
     Jacobian tried = inverse;
-    PointResult p = s.configuration ? solve_point_in(v, *s.configuration, options, x, &tried)
+    PointResult p = s.configuration ? solve_point_in(v, *s.configuration, options, x, &tried, &s.evaluation)
                                     : solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
     evaluations += p.residual_evaluations;
     p.residual_evaluations = 0;
     if (p.status != PointStatus::solved || !(std::abs(p.speed_mps / speed_mps - 1.0) < kSpeedTolerance_rel)) {
-        augmented_inverse.setConstant(kNaN);
         return std::nullopt;
     }
     inverse = tried;
@@ -127,11 +122,8 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
 }
 
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
-                               const PointOptions& options, Jacobian* carried, ArcMatrix* carried_augmented,
-                               const ArcVector* predicted) {
+                               const PointOptions& options, Jacobian* carried, const ArcVector* predicted) {
     int evaluations = arc.cover_speed(speed_mps);
-    ArcMatrix augmented_inverse = carried_augmented != nullptr ? *carried_augmented : ArcMatrix::Constant(kNaN);
-    if (carried_augmented != nullptr) carried_augmented->setConstant(kNaN);  // until a Newton root is kept
     auto unsolved = [&](Outcome why) {
         if (carried != nullptr) carried->setConstant(kNaN);
         PointResult p = unsolved_point(v, arc.roll_rad(), kNaN, why.status, why.reason);
@@ -174,9 +166,8 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
         return unsolved(end_outcome(arc.high_speed_end()));
     }
     if (options.speed_newton) {
-        if (const std::optional<PointResult> p = speed_newton_on_segment(
-                v, arc, segment, speed_mps, options, inverse, augmented_inverse, predicted, evaluations)) {
-            if (carried_augmented != nullptr) *carried_augmented = augmented_inverse;
+        if (const std::optional<PointResult> p =
+                speed_newton_on_segment(v, arc, segment, speed_mps, options, inverse, predicted, evaluations)) {
             return finish(*p);
         }
     }

@@ -39,11 +39,9 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
 // at the crossing of the node speeds' linear interpolation; its root is kept
 // when it is the arc's point at its δ (within ArcOptions::predictor_trust of
 // the interpolant at δ's first crossing, in the segment that first reaches
-// V*) and solved there, else the regula falsi decides. `carried_augmented`
-// (optional, in and out): that Newton's inverse Jacobian, for the next
-// point of a map row; NaN for none.
+// V*) and solved there, else the regula falsi decides.
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
                                const PointOptions& options, equilibrium::Jacobian* carried = nullptr,
-                               ArcMatrix* carried_augmented = nullptr, const ArcVector* predicted = nullptr);
+                               const ArcVector* predicted = nullptr);
 
 }  // namespace steadyturn::solver

@@ -74,10 +74,8 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
         return p;
     };
     equilibrium::State predicted;
-    // Speed rows: the speed Newton's (x, δ) start and its inverse Jacobian.
+    // Speed rows: the speed Newton's (x, δ) start.
     ArcVector predicted_turn;
-    ArcMatrix augmented_inverse = ArcMatrix::Constant(kNaN);
-    ArcMatrix* carried_augmented = options.reuse_jacobian ? &augmented_inverse : nullptr;
     const auto solution = [](const PointResult& p) { return p.solution; };
     const auto turn = [](const PointResult& p) {
         ArcVector z;
@@ -96,7 +94,7 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
             const bool has_prediction =
                 predict(log_speed, j, row, options.speed_extrapolation_points, predicted_turn, turn);
             row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, carried,
-                                                carried_augmented, has_prediction ? &predicted_turn : nullptr));
+                                                has_prediction ? &predicted_turn : nullptr));
             continue;
         }
         const bool has_prediction =

@@ -30,7 +30,8 @@ struct MethodSummary {
 // Solves the equilibrium from x with the chosen method; `inverse` as in
 // run_newton (the fixed-point scheme does not use it and leaves NaN).
 MethodSummary run_method(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
-                         const PointOptions& options, Jacobian& inverse, LastEvaluation& last) {
+                         const PointOptions& options, Jacobian& inverse, LastEvaluation& last,
+                         const LastEvaluation* start) {
     switch (options.method) {
         case SolveMethod::fixed_point: {
             const FixedPointSummary s = fixed_point_solve(v, c, x, options.fixed_point);
@@ -39,7 +40,7 @@ MethodSummary run_method(const vehicle::Vehicle& v, const vehicle::Configuration
         }
         case SolveMethod::newton: break;
     }
-    const NewtonSummary s = run_newton(v, c, x, TyreLaws::vehicle, options.newton, inverse, &last);
+    const NewtonSummary s = run_newton(v, c, x, TyreLaws::vehicle, options.newton, inverse, &last, start);
     return {s.status == NewtonStatus::converged, s.iterations, s.residual_evaluations, s.residual_norm};
 }
 
@@ -122,7 +123,8 @@ void fill_solution(const vehicle::Vehicle& v, const vehicle::Configuration& c, c
 PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
                              const PointOptions& options, const equilibrium::State* warm_start,
                              equilibrium::Jacobian* inverse_jacobian,
-                             const vehicle::Configuration* configuration = nullptr);
+                             const vehicle::Configuration* configuration = nullptr,
+                             const LastEvaluation* evaluated = nullptr);
 
 }  // namespace
 
@@ -141,8 +143,9 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
 }
 
 PointResult solve_point_in(const vehicle::Vehicle& v, const vehicle::Configuration& c, const PointOptions& options,
-                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian) {
-    return solve_from_start(v, c.roll_rad, c.steer_rad, options, &warm_start, inverse_jacobian, &c);
+                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian,
+                           const LastEvaluation* evaluated) {
+    return solve_from_start(v, c.roll_rad, c.steer_rad, options, &warm_start, inverse_jacobian, &c, evaluated);
 }
 
 PointResult unsolved_point(const vehicle::Vehicle& v, double roll_rad, double steer_rad, PointStatus status,
@@ -182,7 +185,8 @@ namespace {
 
 PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double steer_rad,
                              const PointOptions& options, const equilibrium::State* warm_start,
-                             equilibrium::Jacobian* inverse_jacobian, const vehicle::Configuration* configuration) {
+                             equilibrium::Jacobian* inverse_jacobian, const vehicle::Configuration* configuration,
+                             const LastEvaluation* evaluated) {
     using namespace equilibrium;
     PointResult out;
     out.roll_rad = roll_rad;
@@ -224,7 +228,7 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     }
 
     LastEvaluation last;
-    const MethodSummary s = run_method(v, *c, x, options, inverse, last);
+    const MethodSummary s = run_method(v, *c, x, options, inverse, last, evaluated);
     out.iterations = s.iterations;
     out.residual_evaluations += s.residual_evaluations;
     out.residual_norm = s.residual_norm;

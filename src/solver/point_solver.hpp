@@ -15,6 +15,8 @@
 
 namespace steadyturn::solver {
 
+struct LastEvaluation;  // solver/point_steps.hpp
+
 // How the equilibrium is solved from its start: Newton's method with the
 // exact Jacobian (default), or the seed's fixed-point alternation
 // (solver/fixed_point.hpp). Both stop at the same scaled residual norm.
@@ -60,10 +62,13 @@ PointResult solve_point(const vehicle::Vehicle& v, double roll_rad, double steer
 // c.steer_rad) already formed: the one a speed Newton's root was evaluated
 // at (solver/arc_point.cpp), whose pitch root may differ from configure()'s
 // own in the last bits (it starts from another guess), so the root agrees
-// with solve_point's to round-off, not bit for bit. Newton's first residual
-// is then the one that root was accepted with, and nothing is solved twice.
+// with solve_point's to round-off, not bit for bit. `evaluated` (optional):
+// the residual that root was accepted with, in c at warm_start, which
+// Newton's first evaluation then takes (solver/point_steps.hpp run_newton),
+// so nothing is evaluated twice.
 PointResult solve_point_in(const vehicle::Vehicle& v, const vehicle::Configuration& c, const PointOptions& options,
-                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian);
+                           const equilibrium::State& warm_start, equilibrium::Jacobian* inverse_jacobian,
+                           const LastEvaluation* evaluated = nullptr);
 
 // Whether solve_point answers (φ, δ) from the principal arc: φ ≠ 0 and at
 // least one tyre slips.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "equilibrium/tyre_law_derivatives.hpp"
 
@@ -46,13 +47,20 @@ bool all_rigid(const vehicle::Vehicle& v) {
 
 NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
                          equilibrium::TyreLaws laws, const QuasiNewtonOptions& options, Jacobian& inverse,
-                         LastEvaluation* last) {
+                         LastEvaluation* last, const LastEvaluation* start) {
+    const bool reuse_start = start != nullptr && laws == equilibrium::TyreLaws::vehicle && start->matches(x);
+    bool first = true;
     auto evaluate = [&](const State& xt, State& r, Jacobian* J) {
+        const bool at_start = std::exchange(first, false) && reuse_start && J == nullptr;
         if (J != nullptr) {
             equilibrium::linearise(v, c, xt, laws, r, *J);
+        } else if (at_start) {
+            r = start->residual;
+            if (last != nullptr) *last = *start;
         } else if (last != nullptr) {
             last->valid = false;  // not until the evaluation is done
             r = equilibrium::residual(v, c, xt, laws, last->dynamics);
+            last->residual = r;
             std::memcpy(last->x.data(), xt.data(), sizeof(double) * equilibrium::kSize);
             last->valid = true;
         } else {

@@ -18,12 +18,13 @@ namespace steadyturn::solver {
 
 bool all_rigid(const vehicle::Vehicle& v);
 
-// The dynamics of the last residual evaluated without the Jacobian, and the
-// state it was evaluated at, so a caller can reuse them at the returned x
-// when that is the same x bit for bit.
+// The last residual evaluated without the Jacobian, the dynamics it was
+// assembled from and the state it was evaluated at, so a caller can reuse
+// them at the returned x when that is the same x bit for bit.
 struct LastEvaluation {
     bool valid = false;
     equilibrium::State x;
+    equilibrium::State residual;
     equilibrium::Dynamics<double> dynamics;
     bool matches(const equilibrium::State& at) const {
         return valid && std::memcmp(x.data(), at.data(), sizeof(double) * equilibrium::kSize) == 0;
@@ -33,9 +34,14 @@ struct LastEvaluation {
 // Newton on the residual of MODEL.md §6, computing the Jacobian (about seven
 // residuals' worth) only where a step needs it (solver/quasi_newton.hpp);
 // `inverse` in and out as quasi_newton_solve's `inverse_jacobian`.
+// `start` (optional): the residual at the start x already evaluated in c
+// with the vehicle's laws (a speed Newton's root, solver/arc_point.cpp):
+// the first evaluation takes it instead of evaluating again (the same
+// numbers: the residual is deterministic).
 NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration& c, equilibrium::State& x,
                          equilibrium::TyreLaws laws, const QuasiNewtonOptions& options,
-                         equilibrium::Jacobian& inverse, LastEvaluation* last = nullptr);
+                         equilibrium::Jacobian& inverse, LastEvaluation* last = nullptr,
+                         const LastEvaluation* start = nullptr);
 
 // The rigid-tyre solve of MODEL.md §6: with λ = κ = 0 the system is linear in
 // the rest, so Newton from zero lands on it in one step. Empty without a turn

@@ -8,6 +8,7 @@
 #include "equilibrium/tyre_law_derivatives.hpp"
 
 #include "equilibrium/dynamics.hpp"
+#include "equilibrium/speed_gradient.hpp"
 #include "equilibrium/turn_centre.hpp"
 #include "solver/point_steps.hpp"
 
@@ -122,7 +123,7 @@ bool PrincipalArc::seed() {
 }
 
 std::optional<ArcMatrix> PrincipalArc::augmented(const State& x, double steer_rad, double pitch_rad,
-                                                  Jacobian* J_out, int& evaluations) const {
+                                                  Jacobian* J_out, int& evaluations, ArcVector* speed_out) const {
     const std::optional<vehicle::Configuration> c = configuration(steer_rad, pitch_rad);
     const std::optional<vehicle::Configuration> c_shifted =
         configuration(steer_rad + options_.steer_difference_rad, pitch_rad);
@@ -137,12 +138,16 @@ std::optional<ArcMatrix> PrincipalArc::augmented(const State& x, double steer_ra
     A.topRightCorner<kSize, 1>() = (r_shifted - r) / options_.steer_difference_rad;
     A.bottomRows<1>().setZero();
     if (J_out != nullptr) *J_out = J;
+    if (speed_out != nullptr) {
+        const auto speed = equilibrium::speed_gradient(*c, *c_shifted, options_.steer_difference_rad, x);
+        *speed_out = speed ? speed->gradient : ArcVector::Constant(kNaN);
+    }
     return A;
 }
 
 bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, int& evaluations) {
     Jacobian J;
-    std::optional<ArcMatrix> A = augmented(n.x, n.steer_rad, n.pitch_rad, &J, evaluations);
+    std::optional<ArcMatrix> A = augmented(n.x, n.steer_rad, n.pitch_rad, &J, evaluations, &n.speed_gradient);
     if (!A) return false;
     // Tangent: A t = e₁₂ with the previous tangent as the last row, so that
     // t·t_previous = 1 > 0 keeps the sense of travel; t is the last column
@@ -166,6 +171,27 @@ const equilibrium::Jacobian& PrincipalArc::inverse_jacobian(std::size_t i) {
     ArcNode& n = const_cast<ArcNode&>(std::as_const(*this).node(i));
     if (!n.inverse_jacobian.allFinite()) n.inverse_jacobian = n.jacobian.inverse();
     return n.inverse_jacobian;
+}
+
+ArcMatrix PrincipalArc::speed_inverse(std::size_t i, double speed_mps) const {
+    // With D = diag(S, 1), the node's corrector matrix A = [∂r/∂x·S, ∂r/∂δ; t̂ᵀ]
+    // is A″D with A″ = [∂r/∂x, ∂r/∂δ; t̂ᵀD⁻¹], so A″⁻¹ = D A⁻¹; the speed
+    // matrix is A″ + e₁₂ wᵀ with w = ∂V/∂(x, δ)/V* − D⁻¹t̂, whose inverse is
+    // A″⁻¹ − (A″⁻¹e₁₂)(wᵀA″⁻¹) / (1 + wᵀA″⁻¹e₁₂).
+    const ArcNode& n = node(i);
+    ArcVector D;
+    D << scale_, 1.0;
+    const ArcMatrix inverse = D.asDiagonal() * n.augmented_inverse;
+    const ArcVector w = n.speed_gradient / speed_mps - n.tangent.cwiseQuotient(D);
+    const ArcVector column = inverse.col(kSteer);
+    const double denominator = 1.0 + w.dot(column);
+    if (!std::isfinite(denominator) || denominator == 0.0) return ArcMatrix::Constant(kNaN);
+    return inverse - (column / denominator) * (w.transpose() * inverse);
+}
+
+ArcMatrix PrincipalArc::speed_inverse_between(std::size_t i, double theta, double speed_mps) const {
+    const double t = std::clamp(theta, 0.0, 1.0);
+    return (1.0 - t) * speed_inverse(i, speed_mps) + t * speed_inverse(i + 1, speed_mps);
 }
 
 bool PrincipalArc::step(int direction, int& evaluations) {

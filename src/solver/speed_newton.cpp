@@ -2,10 +2,8 @@
 
 #include <optional>
 
-#include <unsupported/Eigen/AutoDiff>
-
 #include "equilibrium/residual.hpp"
-#include "equilibrium/turn_centre.hpp"
+#include "equilibrium/speed_gradient.hpp"
 #include "vehicle/configuration.hpp"
 
 namespace steadyturn::solver {
@@ -16,16 +14,6 @@ using equilibrium::State;
 
 constexpr int kSteer = kSize;  // δ's place in z
 constexpr double kChordContraction = 0.3;
-
-// V and its derivatives in (Ω², λ_r, λ_f), the unknowns it depends on.
-using SpeedDual = Eigen::AutoDiffScalar<Eigen::Vector3d>;
-
-double speed_at(const vehicle::Configuration& c, const State& x) {
-    using namespace equilibrium;
-    const TurnCentre<double> centre = turn_centre(c, x[kSlipRear], x[kSlipFront]);
-    if (!centre.exists) return kNaN;
-    return rear_contact_speed(c, x[kOmegaSquared], centre);
-}
 
 }  // namespace
 
@@ -38,16 +26,22 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
     int linearisations = 0;
     // The configuration of the last evaluation (at its δ, c->steer_rad).
     std::optional<vehicle::Configuration> c;
+    LastEvaluation& last = out.evaluation;
     auto evaluate = [&](const ArcVector& z, ArcVector& F, ArcMatrix* J) {
         F.setConstant(kNaN);
+        last.valid = false;
         const double steer = z[kSteer];
         const State x = z.head<kSize>();
         c = vehicle::configure(v, roll_rad, steer, pitch);
         if (!c) return;
         pitch = c->pitch_rad;
         if (J == nullptr) {
-            F.head<kSize>() = residual(v, *c, x);
-            F[kSteer] = speed_at(*c, x) / speed_mps - 1.0;
+            const std::optional<double> speed = rear_speed(*c, x);
+            last.residual = residual(v, *c, x, TyreLaws::vehicle, last.dynamics);
+            last.x = x;
+            last.valid = true;
+            F.head<kSize>() = last.residual;
+            F[kSteer] = (speed ? *speed : kNaN) / speed_mps - 1.0;
             return;
         }
         ++linearisations;
@@ -58,22 +52,13 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
         Jacobian Jx;
         linearise(v, *c, x, TyreLaws::vehicle, r, Jx);
         const State r_shifted = residual(v, *c_shifted, x);
-        const SpeedDual omega_squared(x[kOmegaSquared], 3, 0);
-        const SpeedDual slip_rear(x[kSlipRear], 3, 1);
-        const SpeedDual slip_front(x[kSlipFront], 3, 2);
-        const TurnCentre<SpeedDual> centre = turn_centre(*c, slip_rear, slip_front);
-        if (!centre.exists) return;
-        const SpeedDual speed = rear_contact_speed(*c, omega_squared, centre);
-        const double speed_shifted = speed_at(*c_shifted, x);
+        const std::optional<SpeedGradient> speed = speed_gradient(*c, *c_shifted, h, x);
+        if (!speed) return;
         J->topLeftCorner<kSize, kSize>() = Jx;
         J->topRightCorner<kSize, 1>() = (r_shifted - r) / h;
-        J->bottomRows<1>().setZero();
-        (*J)(kSteer, kOmegaSquared) = speed.derivatives()[0] / speed_mps;
-        (*J)(kSteer, kSlipRear) = speed.derivatives()[1] / speed_mps;
-        (*J)(kSteer, kSlipFront) = speed.derivatives()[2] / speed_mps;
-        (*J)(kSteer, kSteer) = (speed_shifted - speed.value()) / (h * speed_mps);
+        J->bottomRows<1>() = speed->gradient.transpose() / speed_mps;
         F.head<kSize>() = r;
-        F[kSteer] = speed.value() / speed_mps - 1.0;
+        F[kSteer] = speed->speed_mps / speed_mps - 1.0;
     };
     out.z = start;
     // A linearisation here costs about ten residuals (11 dual directions, a
@@ -87,6 +72,7 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
     // step only after evaluating it; a relinearisation at the root uses
     // its δ again).
     if (out.converged && c && c->steer_rad == out.z[kSteer]) out.configuration = c;
+    if (!out.configuration || !last.matches(out.z.head<kSize>())) last.valid = false;
     out.residual_evaluations = s.residual_evaluations + linearisations;
     return out;
 }

@@ -16,6 +16,7 @@
 
 #include <optional>
 
+#include "solver/point_steps.hpp"
 #include "solver/principal_arc.hpp"
 #include "solver/quasi_newton.hpp"
 #include "vehicle/configuration.hpp"
@@ -31,6 +32,9 @@ struct SpeedNewtonResult {
     // with (when converged): the solve at that δ starts there
     // (solve_point_in), with no second pitch root.
     std::optional<vehicle::Configuration> configuration;
+    // The residual of r (the first kSize rows of F) at the root in that
+    // configuration, when that was the last evaluation (for solve_point_in).
+    LastEvaluation evaluation;
 };
 
 // `start` (x, δ) near the turn; `pitch_guess_rad` the pitch near it (warm

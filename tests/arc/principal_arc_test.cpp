@@ -12,7 +12,10 @@
 #include "support/default_bike.hpp"
 #include "io/tyre_loader.hpp"
 #include "io/vehicle_loader.hpp"
+#include "equilibrium/residual.hpp"
+#include "equilibrium/speed_gradient.hpp"
 #include "solver/arc_point.hpp"
+#include "vehicle/configuration.hpp"
 #include "solver/map_solver.hpp"
 #include "solver/point_solver.hpp"
 #include "solver/speed_newton.hpp"
@@ -407,6 +410,69 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
     EXPECT_GT(nodes, 30);
 }
 
+// The speed points' Newton matrix B = [∂r/∂x, ∂r/∂δ; ∂V/∂(x, δ)/V*]
+// (solver/speed_newton.hpp) has its inverse at each node from the
+// corrector's A⁻¹ by Sherman and Morrison (PrincipalArc::speed_inverse).
+// Rebuilt here from its definition, not from A: ∂r/∂x the node's, ∂r/∂δ
+// and ∂V/∂δ by the forward differences through the pitch root that the
+// Newton matrix defines, and ∂V/∂x of V = |Ω| R (equilibrium::rear_speed)
+// instead of by AutoDiff: V / (2Ω²) in Ω², central differences in λ_r, λ_f.
+// In the arc's scaled coordinates B⁻¹B = I to 1e-5 (4.5e-6 at 10° and
+// 300 km/h, where V is steepest in the slips and the central differences
+// err most; with the code's own gradient 1.5e-9). Leaving out the update's
+// correction misses by 1e4, leaving out the columns' scaling by 1e2. Every
+// node of the arcs at 10°, 35° and 55°, 5–300 km/h, at the node's own speed.
+TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
+    const vehicle::Vehicle v = default_bike();
+    constexpr int kSteer = equilibrium::kSize;
+    int nodes = 0;
+    for (const double roll_deg : {10.0, 35.0, 55.0}) {
+        solver::PrincipalArc arc(v, deg(roll_deg));
+        arc.cover_speed(5.0 / 3.6);
+        arc.cover_speed(300.0 / 3.6);
+        const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
+        for (std::size_t i = 0; i < arc.size(); ++i) {
+            const solver::ArcNode& n = arc.node(i);
+            const auto c = vehicle::configure(v, deg(roll_deg), n.steer_rad, n.pitch_rad);
+            ASSERT_TRUE(c);
+            auto speed = [&](const vehicle::Configuration& at, const equilibrium::State& x) {
+                const std::optional<double> s = equilibrium::rear_speed(at, x);
+                return s ? *s : kNaN;
+            };
+            solver::ArcVector gradient = solver::ArcVector::Zero();
+            const double speed_mps = speed(*c, n.x);
+            // V = √Ω² R: ∂V/∂Ω² = V / (2 Ω²).
+            gradient[equilibrium::kOmegaSquared] = speed_mps / (2.0 * n.x[equilibrium::kOmegaSquared]);
+            for (const int k : {equilibrium::kSlipRear, equilibrium::kSlipFront}) {
+                const double h = 1e-8;  // small: at high speed V is sharply curved in the slips
+                equilibrium::State up = n.x, down = n.x;
+                up[k] += h;
+                down[k] -= h;
+                gradient[k] = (speed(*c, up) - speed(*c, down)) / (2.0 * h);
+            }
+            const double h_steer = solver::ArcOptions{}.steer_difference_rad;
+            const auto c_up = vehicle::configure(v, deg(roll_deg), n.steer_rad + h_steer, n.pitch_rad);
+            ASSERT_TRUE(c_up);
+            gradient[kSteer] = (speed(*c_up, n.x) - speed_mps) / h_steer;
+            solver::ArcMatrix B;
+            B.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = n.jacobian;
+            B.topRightCorner<equilibrium::kSize, 1>() =
+                (equilibrium::residual(v, *c_up, n.x) - equilibrium::residual(v, *c, n.x)) / h_steer;
+            B.bottomRows<1>() = gradient.transpose() / speed_mps;
+            const solver::ArcMatrix inverse = arc.speed_inverse(i, speed_mps);
+            const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
+            // In the arc's scaled coordinates, where every unknown counts alike.
+            solver::ArcVector D;
+            D << scale, 1.0;
+            const solver::ArcMatrix error =
+                D.cwiseInverse().asDiagonal() * (inverse * B - solver::ArcMatrix::Identity()) * D.asDiagonal();
+            EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-5) << where;
+            ++nodes;
+        }
+    }
+    EXPECT_GT(nodes, 30);
+}
+
 // Towards higher speed the step grows where the predictor is accurate
 // (ArcOptions::growth_predictor_error): at 5° of roll the arc above 100 km/h
 // takes long steps, and its Hermite interpolant stays within the design's
@@ -417,7 +483,6 @@ TEST(PrincipalArc, StepsGrowWhereThePredictorIsAccurate) {
     solver::PrincipalArc arc(v, deg(5.0));
     arc.cover_speed(250.0 / 3.6);
     int fast_nodes = 0;
-    double worst = 0.0;
     for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
         if (arc.node(i).speed_mps < 100.0 / 3.6) continue;
         ++fast_nodes;
