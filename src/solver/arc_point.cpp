@@ -31,15 +31,22 @@ Outcome end_outcome(const ArcEnd& end) {
     return {end.status, end.reason};
 }
 
-// The exact solve at δ from the arc's interpolant at (segment, θ).
+// The exact solve at δ from the arc's interpolant at (segment, θ);
+// `inverse` in (NaN: the arc's there) and out.
 PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t segment, double theta,
                      double steer_rad, const PointOptions& options, Jacobian& inverse) {
     const State start = arc.unknowns(arc.between(segment, theta));
-    if (!inverse.allFinite()) {
-        const bool next = theta > 0.5 && segment + 1 < arc.size();
-        inverse = arc.inverse_jacobian(next ? segment + 1 : segment);
-    }
+    if (!inverse.allFinite()) inverse = arc.inverse_jacobian_between(segment, theta);
     return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
+}
+
+// The inverse of the leading kSize × kSize block J of a matrix B from B⁻¹ =
+// [P, q; rᵀ, s]: J⁻¹ = P − q rᵀ / s (block inversion); NaN where s = 0.
+Jacobian leading_block_inverse(const ArcMatrix& inverse) {
+    constexpr int n = equilibrium::kSize;
+    const double s = inverse(n, n);
+    if (s == 0.0) return Jacobian::Constant(kNaN);
+    return inverse.topLeftCorner<n, n>() - inverse.topRightCorner<n, 1>() * inverse.bottomLeftCorner<1, n>() / s;
 }
 
 // The speed point by Newton on (x, δ) (solver/speed_newton.hpp) inside the
@@ -49,7 +56,8 @@ PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t s
 // and the root within predictor_trust of the interpolant there: δ is
 // monotone along the arc, so that point is unique) and solving at that δ
 // gives an admissible turn of speed V*; empty otherwise. Its chord steps
-// use the segment's speed_inverse_between; `inverse` (11 × 11) in and out.
+// use the segment's speed_inverse_between; `inverse` (11 × 11) out, the
+// solve at δ's.
 std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, PrincipalArc& arc,
                                                    std::size_t segment, double speed_mps, const PointOptions& options,
                                                    Jacobian& inverse, const ArcVector* predicted, int& evaluations) {
@@ -75,8 +83,10 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, Pr
         arc.distance(x, arc.unknowns(arc.between(crossing->first, crossing->second))) >= options.arc.predictor_trust) {
         return std::nullopt;
     }
-    if (!inverse.allFinite()) inverse = arc.inverse_jacobian(crossing->second > 0.5 ? segment + 1 : segment);
-    Jacobian tried = inverse;
+    // The solve at δ starts at the root with its residual and mostly takes
+    // no step; its chord matrix is the speed matrix's leading block.
+    Jacobian tried = leading_block_inverse(augmented_inverse);
+    if (!tried.allFinite()) tried = arc.inverse_jacobian_between(crossing->first, crossing->second);
     PointResult p = s.configuration ? solve_point_in(v, *s.configuration, options, x, &tried, &s.evaluation)
                                     : solve_point(v, arc.roll_rad(), steer, options, &x, &tried);
     evaluations += p.residual_evaluations;
@@ -91,11 +101,11 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, Pr
 }  // namespace
 
 PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double steer_rad,
-                               const PointOptions& options, Jacobian* carried, const State* predicted) {
+                               const PointOptions& options, Jacobian* inverse_jacobian, const State* predicted) {
     int evaluations = arc.cover_steer(steer_rad);
+    if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);  // until solved
     const auto crossing = arc.first_crossing(steer_rad);
     if (!crossing) {
-        if (carried != nullptr) carried->setConstant(kNaN);
         const bool above =
             !arc.empty() && std::copysign(1.0, arc.roll_rad()) * (steer_rad - arc.node(0).steer_rad) > 0.0;
         const Outcome why = end_outcome(above ? arc.low_speed_end() : arc.high_speed_end());
@@ -103,29 +113,29 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
         p.residual_evaluations += evaluations;
         return p;
     }
-    Jacobian inverse = carried != nullptr ? *carried : Jacobian::Constant(kNaN);
+    Jacobian inverse = arc.inverse_jacobian_between(crossing->first, crossing->second);
     if (predicted != nullptr && predicted->allFinite()) {
         const State on_arc = arc.unknowns(arc.between(crossing->first, crossing->second));
         Jacobian tried = inverse;
         PointResult p = solve_point(v, arc.roll_rad(), steer_rad, options, predicted, &tried);
         evaluations += p.residual_evaluations;
         if (p.status == PointStatus::solved && arc.distance(p.solution, on_arc) < options.arc.predictor_trust) {
-            if (carried != nullptr) *carried = tried;
+            if (inverse_jacobian != nullptr) *inverse_jacobian = tried;
             p.residual_evaluations = evaluations;
             return p;
         }
     }
     PointResult p = solve_at(v, arc, crossing->first, crossing->second, steer_rad, options, inverse);
-    if (carried != nullptr) *carried = inverse;
+    if (inverse_jacobian != nullptr) *inverse_jacobian = inverse;
     p.residual_evaluations += evaluations;
     return p;
 }
 
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
-                               const PointOptions& options, Jacobian* carried, const ArcVector* predicted) {
+                               const PointOptions& options, Jacobian* inverse_jacobian, const ArcVector* predicted) {
     int evaluations = arc.cover_speed(speed_mps);
+    if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);  // until solved
     auto unsolved = [&](Outcome why) {
-        if (carried != nullptr) carried->setConstant(kNaN);
         PointResult p = unsolved_point(v, arc.roll_rad(), kNaN, why.status, why.reason);
         p.residual_evaluations += evaluations;
         return p;
@@ -146,9 +156,9 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
             break;
         }
     }
-    Jacobian inverse = carried != nullptr ? *carried : Jacobian::Constant(kNaN);
+    Jacobian inverse = Jacobian::Constant(kNaN);  // the arc's where each solve starts
     auto finish = [&](PointResult p) {
-        if (carried != nullptr) *carried = p.status == PointStatus::solved ? inverse : Jacobian::Constant(kNaN);
+        if (inverse_jacobian != nullptr && p.status == PointStatus::solved) *inverse_jacobian = inverse;
         p.residual_evaluations += evaluations;
         return p;
     };

@@ -23,14 +23,15 @@
 
 namespace steadyturn::solver {
 
-// `carried` (optional, in and out): as solve_point's `inverse_jacobian`, for
-// the next point of a map row; NaN in means the nearest arc node's.
-// `predicted` (optional): a closer start than the arc's interpolant (a map
+// Newton's chord steps use the arc's ∂r/∂x where δ crosses it
+// (PrincipalArc::inverse_jacobian_between). `inverse_jacobian` (optional,
+// out): the inverse of the Jacobian the solve ended with, NaN unless the
+// point is solved (solve_point's). `predicted` (optional): a closer start than the arc's interpolant (a map
 // row's polynomial through its last points); its root is kept only if it
 // lies within ArcOptions::predictor_trust of the interpolant (scaled), i.e.
 // it is the arc's crossing, else the point is solved from the interpolant.
 PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double steer_rad,
-                               const PointOptions& options, equilibrium::Jacobian* carried = nullptr,
+                               const PointOptions& options, equilibrium::Jacobian* inverse_jacobian = nullptr,
                                const equilibrium::State* predicted = nullptr);
 
 // A speed point is first solved by Newton on (x, δ) with the speed equation
@@ -41,7 +42,7 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
 // the interpolant at δ's first crossing, in the segment that first reaches
 // V*) and solved there, else the regula falsi decides.
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
-                               const PointOptions& options, equilibrium::Jacobian* carried = nullptr,
+                               const PointOptions& options, equilibrium::Jacobian* inverse_jacobian = nullptr,
                                const ArcVector* predicted = nullptr);
 
 }  // namespace steadyturn::solver

@@ -41,10 +41,6 @@ bool predict(const std::vector<double>& axis, std::size_t j, const PointResult* 
 void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, const MapOptions& options,
                PointResult* row) {
     const double roll = grid.roll_rad[i];
-    // The inverse Jacobian the last solved point ended with (NaN after a
-    // failure), for Newton's chord steps at the next point.
-    equilibrium::Jacobian inverse_jacobian = equilibrium::Jacobian::Constant(kNaN);
-    equilibrium::Jacobian* carried = options.reuse_jacobian ? &inverse_jacobian : nullptr;
     if (grid.axis == MapAxis::steer && !on_principal_arc(v, roll, 0.0)) {
         // Rigid tyres or φ = 0: solve_point solves each point directly.
         for (std::size_t j = 0; j < grid.columns(); ++j) row[j] = solve_point(v, roll, grid.steer_rad[j], options.point);
@@ -93,13 +89,13 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
         if (grid.axis == MapAxis::speed) {
             const bool has_prediction =
                 predict(log_speed, j, row, options.speed_extrapolation_points, predicted_turn, turn);
-            row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, carried,
+            row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, nullptr,
                                                 has_prediction ? &predicted_turn : nullptr));
             continue;
         }
         const bool has_prediction =
             predict(grid.steer_rad, j, row, options.extrapolation_points, predicted, solution);
-        row[j] = checked(solve_steer_on_arc(v, arc, grid.steer_rad[j], point_options, carried,
+        row[j] = checked(solve_steer_on_arc(v, arc, grid.steer_rad[j], point_options, nullptr,
                                             has_prediction ? &predicted : nullptr));
     }
     if (grid.columns() > 0) row[0].residual_evaluations += arc.seed_evaluations();

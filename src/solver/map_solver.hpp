@@ -76,12 +76,6 @@ struct MapOptions {
     // × steer rows seven or eight cost 2–4 % more than six (callgrind, whole
     // process, docs/map.md).
     int speed_extrapolation_points = 8;
-    // Newton only: start each point with chord steps on the (inverse)
-    // Jacobian the previous point of the row ended with (solve_point's
-    // `inverse_jacobian`), linearising only when they stop contracting. One
-    // grid step changes the Jacobian by O(h), so the chord steps contract by
-    // about that much. Off: the nearest arc node's. The root is the same.
-    bool reuse_jacobian = true;
     // Called after each row is handed on (in grid order) with (rows done,
     // rows in all), one call at a time, from whichever worker handed it on.
     // For progress reports.

@@ -189,6 +189,13 @@ ArcMatrix PrincipalArc::speed_inverse(std::size_t i, double speed_mps) const {
     return inverse - (column / denominator) * (w.transpose() * inverse);
 }
 
+equilibrium::Jacobian PrincipalArc::inverse_jacobian_between(std::size_t i, double theta) {
+    const double t = std::clamp(theta, 0.0, 1.0);
+    if (t == 0.0 || i + 1 >= size()) return inverse_jacobian(i);
+    if (t == 1.0) return inverse_jacobian(i + 1);
+    return (1.0 - t) * inverse_jacobian(i) + t * inverse_jacobian(i + 1);
+}
+
 ArcMatrix PrincipalArc::speed_inverse_between(std::size_t i, double theta, double speed_mps) const {
     const double t = std::clamp(theta, 0.0, 1.0);
     return (1.0 - t) * speed_inverse(i, speed_mps) + t * speed_inverse(i + 1, speed_mps);

@@ -193,6 +193,12 @@ public:
     // (∂r/∂x)⁻¹ at node i, for the exact solves' chord steps: formed when
     // first asked for (a map row asks at one or two of its arc's nodes).
     const equilibrium::Jacobian& inverse_jacobian(std::size_t i);
+    // Between nodes i and i + 1 at θ (clamped to [0, 1]): their
+    // inverse_jacobian weighted 1 − θ and θ (node i's alone at the last
+    // node), for the chord steps of an exact solve there. On the 200 × 200
+    // roll × steer map, against the inverse carried along the row from its
+    // first solve, it saves 3.4 % of the instructions.
+    equilibrium::Jacobian inverse_jacobian_between(std::size_t i, double theta);
     // The inverse of the speed points' Newton matrix at node i
     // (solver/speed_newton.hpp: [∂r/∂x, ∂r/∂δ; ∂V/∂(x, δ) / V*] in the
     // unscaled (x, δ)) for the speed `speed_mps` asked for, from the node's

@@ -483,6 +483,7 @@ TEST(PrincipalArc, StepsGrowWhereThePredictorIsAccurate) {
     solver::PrincipalArc arc(v, deg(5.0));
     arc.cover_speed(250.0 / 3.6);
     int fast_nodes = 0;
+    double worst = 0.0;
     for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
         if (arc.node(i).speed_mps < 100.0 / 3.6) continue;
         ++fast_nodes;
