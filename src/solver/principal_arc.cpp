@@ -38,6 +38,13 @@ double rear_speed_mps(const vehicle::Configuration& c, const State& x, const equ
     return equilibrium::rear_contact_speed(c, x[equilibrium::kOmegaSquared], centre);
 }
 
+// The cubic Hermite basis on a segment of the given length at θ: the weights
+// of y_a, t_a, y_b, t_b.
+std::array<double, 4> hermite_weights(double theta, double length) {
+    const double t2 = theta * theta, t3 = t2 * theta;
+    return {2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + theta) * length, -2.0 * t3 + 3.0 * t2, (t3 - t2) * length};
+}
+
 }  // namespace
 
 PrincipalArc::PrincipalArc(const vehicle::Vehicle& v, double roll_rad, const ArcOptions& options)
@@ -209,6 +216,9 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     double& h = along ? step_down_ : step_up_;
     const ArcOptions::CorrectorControl& control = along ? options_.towards_high_speed : options_.towards_low_speed;
     const ArcNode& from = along ? down_.back() : (up_.empty() ? down_.front() : up_.back());
+    // Towards higher speed, the node before `from`, if any (ArcOptions:
+    // the corrector's Hermite start).
+    const ArcNode* before = along && down_.size() >= 2 ? &down_[down_.size() - 2] : nullptr;
     auto give_up = [&] {
         stopped = true;
         if (end.reached) return false;  // past the end (stop_at_ends false): the end stands
@@ -232,6 +242,16 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     while (true) {
         const ArcVector y_predicted = from.y + (direction * h) * from.tangent;
         ArcVector y = y_predicted;
+        if (before != nullptr) {
+            // The corrector's first iterate: the cubic Hermite through the
+            // last two nodes, extrapolated h past `from` and put back on
+            // the corrector's hyperplane; it is O(h⁴) from the node the
+            // corrector converges to instead of the tangent's O(h²).
+            const double length = (from.y - before->y).norm();
+            const std::array<double, 4> w = hermite_weights(1.0 + h / length, length);
+            y = w[0] * before->y + w[1] * before->tangent + w[2] * from.y + w[3] * from.tangent;
+            y -= from.tangent.dot(y - y_predicted) * from.tangent;
+        }
         std::optional<vehicle::Configuration> c;
         bool converged = false;
         int iterations = 0, refreshes = 0;
@@ -310,10 +330,23 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             continue;
         }
         const bool fold = sense_steer(n.tangent[kSteer]) >= 0.0;
-        if (!along && n.speed_mps >= from.speed_mps && !end.reached) {
+        // dV/ds in arc order at the node: ∂V/∂(x, δ) along the tangent.
+        ArcVector D;
+        D << scale_, 1.0;
+        const double speed_slope = n.speed_gradient.dot(D.cwiseProduct(n.tangent));
+        if (!along && (n.speed_mps >= from.speed_mps || speed_slope <= 0.0) && !end.reached) {
             // Traced back past the walking-pace end, where the speed along
             // the family has its minimum (at very large steer it rises
-            // again): the arc starts at `from`.
+            // again). A node is past it when it is as fast as `from`, or
+            // when the speed already rises there against the arc order (a
+            // minimum between the two nodes, which the speeds alone miss
+            // when the step jumps it). The step is halved until it is
+            // shorter than walking_pace_resolution; then the arc starts at
+            // `from`.
+            if (h > options_.walking_pace_resolution) {
+                h *= options_.step_shrink;
+                continue;
+            }
             if (!reach_end(NoTurnReason::beyond_arc_start, false)) return false;
         }
         (along ? down_ : up_).push_back(n);
@@ -375,16 +408,6 @@ int PrincipalArc::cover_speed(double speed_mps) {
     return evaluations;
 }
 
-namespace {
-
-// The cubic Hermite basis on a segment of the given length at θ: the weights
-// of y_a, t_a, y_b, t_b.
-std::array<double, 4> hermite_weights(double theta, double length) {
-    const double t2 = theta * theta, t3 = t2 * theta;
-    return {2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + theta) * length, -2.0 * t3 + 3.0 * t2, (t3 - t2) * length};
-}
-
-}  // namespace
 
 ArcVector PrincipalArc::between(std::size_t i, double theta) const {
     const ArcNode& a = node(i);

@@ -12,7 +12,10 @@
 // from the seed and only as far as asked:
 //   predictor  y⁺ = y_k + h t_k            (t_k the unit tangent at node k)
 //   corrector  r(x, δ) = 0,  t_k·(y − y⁺) = 0   (chord Newton on
-//              A_k = [∂r/∂x·S, ∂r/∂δ; t_kᵀ], S the scales)
+//              A_k = [∂r/∂x·S, ∂r/∂δ; t_kᵀ], S the scales), towards higher
+//              speed started from the cubic Hermite through nodes k − 1
+//              and k extrapolated to y⁺'s hyperplane (O(h⁴) from the node
+//              instead of O(h²): 1e-6–1e-5 of residual instead of 1e-4–1e-3)
 //   tangent    A t = e₁₂ at the new node, normalised (t·t_k > 0 by
 //              construction, so the sense is kept through folds)
 // with ∂r/∂x exact (AutoDiff) and ∂r/∂δ by a forward difference (δ enters
@@ -63,36 +66,46 @@ struct ArcOptions {
     double first_step = 0.01;
     double max_step = 0.05;
     double min_step = 1e-7;
+    // The walking-pace end (the speed's minimum along the family) is
+    // approached by halving the step after a node that passed it, until
+    // the step is this short: the end is then known to 1e-5 of arclength
+    // (~6e-4° of steer) instead of to the step in use (up to 0.05), so that
+    // every turn before the minimum is on the arc and none after it.
+    double walking_pace_resolution = 1e-5;
     // How the corrector iterates and the step grows, on each side of the
     // seed. The step grows by `step_growth` after a corrector that converged
     // in at most `growth_iterations` chord steps without re-linearising;
     // a chord step that shrinks ‖r‖ less than `contraction` times makes the
     // corrector re-linearise (below); `broyden`: each chord step updates the
     // chord matrix's inverse by Broyden's formula.
-    //  - Towards higher speed (the arc order): Broyden, 0.3, 4. The steps
-    //    grow to where the Hermite interpolant's error at mid-segment is
-    //    1e-6–7e-5 of the scaled unknowns on the default bike at 5–57° (plain
-    //    chord steps, 0.1 and 3: 1e-6–1e-4, with one and a half times the
-    //    residual evaluations). On this side the step also grows after a
-    //    corrector that did not re-linearise and landed within
-    //    `growth_predictor_error` × h of its predictor: above 100 km/h at
-    //    low roll the corrector takes five chord steps from a predictor only
-    //    2e-6 off (h = 0.011), and the steps then stayed there; with the
-    //    rule they grow to max_step, the arc to 250 km/h at 5° has 33 nodes
-    //    instead of 54, and the interpolant's error there is ≤ 1.4e-5
-    //    (it was ≤ 1e-6), still within the range above.
+    //  - Towards higher speed (the arc order): Broyden, 0.5, 5, from the
+    //    Hermite start. The steps grow to where the Hermite interpolant's
+    //    error at mid-segment is 8e-6–1.3e-4 of the scaled unknowns on the
+    //    default bike at 5–57°, 8 times below predictor_trust, in 17–23
+    //    nodes from the seed to 250 km/h. (With the tangent's start and
+    //    0.3, 4: 5e-6–5e-5 in 25–32 nodes, and 6 % more instructions on the
+    //    200 × 200 roll × speed map; plain chord steps, 0.1 and 3: 1e-6–1e-4,
+    //    with one and a half times the residual evaluations.) On this side
+    //    the step also grows after a corrector that did not re-linearise and
+    //    landed within `growth_predictor_error` × h of its predictor: above
+    //    100 km/h at low roll a corrector from the tangent's start took five
+    //    chord steps from a predictor only 2e-6 off (h = 0.011), and the
+    //    steps stayed there without the rule.
     //  - Towards lower speed: plain chord steps, 0.1 and 3. There the arc's
     //    walking-pace end and a tyre's saturation can lie within 0.02° of
     //    steer (−50° roll: the speed minimum at 17.87 km/h, δ = −23.95°, the
-    //    front tyre saturated at −23.97°), and which one the trace meets first
-    //    depends on where its nodes fall; these nodes are the ones every
-    //    reported reason on that side was decided with.
+    //    front tyre saturated at −23.97°), and which one the trace meets
+    //    first is decided at its nodes (the walking-pace end located to
+    //    walking_pace_resolution). Here the corrector starts at the tangent's
+    //    predictor: the Hermite start would let the steps grow (the growth
+    //    rule counts iterations) to where the interpolant errs by 1.2e-3
+    //    at 20–30° near walking pace, above predictor_trust (now ≤ 2.8e-4).
     struct CorrectorControl {
         bool broyden;
         double contraction;
         int growth_iterations;
     };
-    CorrectorControl towards_high_speed{true, 0.3, 4};
+    CorrectorControl towards_high_speed{true, 0.5, 5};
     CorrectorControl towards_low_speed{false, 0.1, 3};
     double growth_predictor_error = 1e-3;
     double step_growth = 1.5;

@@ -413,15 +413,23 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
 // The speed points' Newton matrix B = [∂r/∂x, ∂r/∂δ; ∂V/∂(x, δ)/V*]
 // (solver/speed_newton.hpp) has its inverse at each node from the
 // corrector's A⁻¹ by Sherman and Morrison (PrincipalArc::speed_inverse).
-// Rebuilt here from its definition, not from A: ∂r/∂x the node's, ∂r/∂δ
-// and ∂V/∂δ by the forward differences through the pitch root that the
-// Newton matrix defines, and ∂V/∂x of V = |Ω| R (equilibrium::rear_speed)
-// instead of by AutoDiff: V / (2Ω²) in Ω², central differences in λ_r, λ_f.
-// In the arc's scaled coordinates B⁻¹B = I to 1e-5 (4.5e-6 at 10° and
-// 300 km/h, where V is steepest in the slips and the central differences
-// err most; with the code's own gradient 1.5e-9). Leaving out the update's
-// correction misses by 1e4, leaving out the columns' scaling by 1e2. Every
-// node of the arcs at 10°, 35° and 55°, 5–300 km/h, at the node's own speed.
+// Two checks at every node of the arcs at 10°, 35° and 55°, 5–300 km/h, at
+// the node's own speed:
+//  - the node's speed gradient against another route: ∂V/∂Ω² = V / (2Ω²)
+//    (V = √Ω² R), Richardson's central differences in λ_r, λ_f instead of
+//    AutoDiff, and the forward difference in δ through the pitch root that
+//    the matrix defines: to 1e-6 of the gradient's size;
+//  - B rebuilt from the node's ∂r/∂x and gradient and the forward
+//    difference ∂r/∂δ: in the arc's scaled coordinates speed_inverse · B
+//    = I to 1e-9, or to 1e-11 / |dV/ds / V*| where that is larger: the
+//    update divides by 1 + wᵀA″⁻¹e₁₂ = (dV/ds)/V*, which vanishes at the
+//    speed's extrema, where B is singular (the walking-pace end at 35° has
+//    a node within 1e-6 of it, which errs by 3.3e-6). Leaving out the
+//    update's correction misses by 1e4, leaving out the columns' scaling
+//    by 1e2.
+// (B⁻¹B with the independent gradient is not a fair test: where dV/ds is
+// small, near the speed maximum, B⁻¹ amplifies a 1e-7 error in the gradient
+// to 1e-3.)
 TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
     const vehicle::Vehicle v = default_bike();
     constexpr int kSteer = equilibrium::kSize;
@@ -431,46 +439,85 @@ TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
         arc.cover_speed(5.0 / 3.6);
         arc.cover_speed(300.0 / 3.6);
         const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
+        solver::ArcVector D;
+        D << scale, 1.0;
         for (std::size_t i = 0; i < arc.size(); ++i) {
             const solver::ArcNode& n = arc.node(i);
+            const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
             const auto c = vehicle::configure(v, deg(roll_deg), n.steer_rad, n.pitch_rad);
-            ASSERT_TRUE(c);
+            const double h_steer = solver::ArcOptions{}.steer_difference_rad;
+            const auto c_up = vehicle::configure(v, deg(roll_deg), n.steer_rad + h_steer, n.pitch_rad);
+            ASSERT_TRUE(c && c_up);
             auto speed = [&](const vehicle::Configuration& at, const equilibrium::State& x) {
                 const std::optional<double> s = equilibrium::rear_speed(at, x);
                 return s ? *s : kNaN;
             };
-            solver::ArcVector gradient = solver::ArcVector::Zero();
             const double speed_mps = speed(*c, n.x);
-            // V = √Ω² R: ∂V/∂Ω² = V / (2 Ω²).
+            solver::ArcVector gradient = solver::ArcVector::Zero();
             gradient[equilibrium::kOmegaSquared] = speed_mps / (2.0 * n.x[equilibrium::kOmegaSquared]);
             for (const int k : {equilibrium::kSlipRear, equilibrium::kSlipFront}) {
-                const double h = 1e-8;  // small: at high speed V is sharply curved in the slips
-                equilibrium::State up = n.x, down = n.x;
-                up[k] += h;
-                down[k] -= h;
-                gradient[k] = (speed(*c, up) - speed(*c, down)) / (2.0 * h);
+                auto central = [&](double h) {
+                    equilibrium::State up = n.x, down = n.x;
+                    up[k] += h;
+                    down[k] -= h;
+                    return (speed(*c, up) - speed(*c, down)) / (2.0 * h);
+                };
+                constexpr double h = 1e-6;
+                gradient[k] = (4.0 * central(0.5 * h) - central(h)) / 3.0;
             }
-            const double h_steer = solver::ArcOptions{}.steer_difference_rad;
-            const auto c_up = vehicle::configure(v, deg(roll_deg), n.steer_rad + h_steer, n.pitch_rad);
-            ASSERT_TRUE(c_up);
             gradient[kSteer] = (speed(*c_up, n.x) - speed_mps) / h_steer;
+            EXPECT_LT((gradient - n.speed_gradient).norm(), 1e-6 * gradient.norm()) << where;
+
             solver::ArcMatrix B;
             B.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = n.jacobian;
             B.topRightCorner<equilibrium::kSize, 1>() =
                 (equilibrium::residual(v, *c_up, n.x) - equilibrium::residual(v, *c, n.x)) / h_steer;
-            B.bottomRows<1>() = gradient.transpose() / speed_mps;
-            const solver::ArcMatrix inverse = arc.speed_inverse(i, speed_mps);
-            const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
+            B.bottomRows<1>() = n.speed_gradient.transpose() / speed_mps;
             // In the arc's scaled coordinates, where every unknown counts alike.
-            solver::ArcVector D;
-            D << scale, 1.0;
-            const solver::ArcMatrix error =
-                D.cwiseInverse().asDiagonal() * (inverse * B - solver::ArcMatrix::Identity()) * D.asDiagonal();
-            EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-5) << where;
+            const solver::ArcMatrix error = D.cwiseInverse().asDiagonal() *
+                                            (arc.speed_inverse(i, speed_mps) * B - solver::ArcMatrix::Identity()) *
+                                            D.asDiagonal();
+            // (dV/ds)/V*: B·D t̂ = e₁₂ (dV/ds)/V*, so B is singular at the
+            // speed's extrema and the update divides by this.
+            const double slope = n.speed_gradient.dot(D.cwiseProduct(n.tangent)) / speed_mps;
+            EXPECT_LT(error.cwiseAbs().maxCoeff(), std::max(1e-9, 1e-11 / std::abs(slope))) << where;
             ++nodes;
         }
     }
     EXPECT_GT(nodes, 30);
+}
+
+// The walking-pace end (the speed's minimum along the family, MODEL.md §6)
+// is located to ArcOptions::walking_pace_resolution, not to the step the
+// trace had there: against exact solves continued in δ from the arc's
+// slowest node in steps of 0.001° (warm starts, no arc; up to 0.05° or a
+// saturated tyre), the smallest speed lies within 0.002° of steer of that
+// node, at 50°, 54° and 57° of roll on
+// the default bike, where the walking-pace end is what ends the arc. With
+// the end left where the step found it (resolution 1) the node lies
+// 0.012°, 0.003° and 0.008° before the minimum.
+TEST(PrincipalArc, WalkingPaceEndIsTheSpeedMinimum) {
+    const vehicle::Vehicle v = default_bike();
+    for (const double roll_deg : {50.0, 54.0, 57.0}) {
+        solver::PrincipalArc arc(v, deg(roll_deg));
+        arc.cover_steer(deg(80.0));
+        ASSERT_EQ(arc.low_speed_end().reason, NoTurnReason::beyond_arc_start) << roll_deg;
+        const solver::ArcNode& end = arc.node(0);
+        equilibrium::State x = end.x;
+        double slowest_steer = end.steer_rad, slowest = end.speed_mps;
+        for (int k = 1; k <= 50; ++k) {
+            const double steer = end.steer_rad + deg(0.001 * k);
+            const PointResult p = solver::solve_point(v, deg(roll_deg), steer, {}, &x);
+            // Past the minimum a tyre may saturate (at 54°, 0.015° on).
+            if (p.status != PointStatus::solved) break;
+            x = p.solution;
+            if (p.speed_mps < slowest) {
+                slowest = p.speed_mps;
+                slowest_steer = steer;
+            }
+        }
+        EXPECT_LT(std::abs(slowest_steer - end.steer_rad), deg(0.002)) << roll_deg;
+    }
 }
 
 // Towards higher speed the step grows where the predictor is accurate
