@@ -64,6 +64,7 @@ struct Pose {
 // rotations and the wheels in the rear frame's nominal axes (the front
 // wheel's after the steer rotation about the axis through A).
 struct FixedParts {
+    double sin_roll, cos_roll;
     Eigen::Matrix3d roll;   // Rx(φ)
     Eigen::Matrix3d steer;  // Rs(δ)
     Eigen::Vector3d rear_centre;
@@ -73,7 +74,9 @@ struct FixedParts {
 
 FixedParts fixed_parts(const Vehicle& v, double roll, double steer) {
     FixedParts f;
-    f.roll = rotation_about(Eigen::Vector3d::UnitX(), roll);
+    f.sin_roll = std::sin(roll);
+    f.cos_roll = std::cos(roll);
+    f.roll << 1.0, 0.0, 0.0, 0.0, f.cos_roll, -f.sin_roll, 0.0, f.sin_roll, f.cos_roll;
     f.steer = rotation_about(nominal_steer_axis(v), steer);
     const Eigen::Vector3d axis_point = nominal_steer_axis_point(v);
     f.rear_centre = {0.0, 0.0, -v.rear_wheel.tyre.geometry.outer_radius_m};
@@ -83,8 +86,14 @@ FixedParts fixed_parts(const Vehicle& v, double roll, double steer) {
     return f;
 }
 
+// MODEL.md §1: Rx(φ) Ry(μ), written out (the pitch search forms it at every
+// height evaluation).
 Eigen::Matrix3d rear_rotation_at(const FixedParts& fixed, double pitch) {
-    return fixed.roll * rotation_about(Eigen::Vector3d::UnitY(), pitch);  // MODEL.md §1: Rx(φ) Ry(μ)
+    const double s = fixed.sin_roll, c = fixed.cos_roll;
+    const double sp = std::sin(pitch), cp = std::cos(pitch);
+    Eigen::Matrix3d r;
+    r << cp, 0.0, sp, s * sp, c, -s * cp, -c * sp, s, c * cp;
+    return r;
 }
 
 // The pitch equation's residual (MODEL.md §3 step 4): the height of the front
