@@ -170,6 +170,7 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
     const ArcVector d = n.tangent - previous_tangent;
     n.augmented_inverse = inverse - (t / (1.0 + d.dot(t))) * (d.transpose() * inverse);
     n.jacobian = J;
+    n.unit_speed_inverse = unit_speed_inverse(n);
     return n.augmented_inverse.allFinite();
 }
 
@@ -181,15 +182,20 @@ const equilibrium::Jacobian& PrincipalArc::inverse_jacobian(std::size_t i) {
 }
 
 ArcMatrix PrincipalArc::speed_inverse(std::size_t i, double speed_mps) const {
+    ArcMatrix inverse = node(i).unit_speed_inverse;
+    inverse.col(kSteer) *= speed_mps;
+    return inverse;
+}
+
+ArcMatrix PrincipalArc::unit_speed_inverse(const ArcNode& n) const {
     // With D = diag(S, 1), the node's corrector matrix A = [∂r/∂x·S, ∂r/∂δ; t̂ᵀ]
     // is A″D with A″ = [∂r/∂x, ∂r/∂δ; t̂ᵀD⁻¹], so A″⁻¹ = D A⁻¹; the speed
-    // matrix is A″ + e₁₂ wᵀ with w = ∂V/∂(x, δ)/V* − D⁻¹t̂, whose inverse is
-    // A″⁻¹ − (A″⁻¹e₁₂)(wᵀA″⁻¹) / (1 + wᵀA″⁻¹e₁₂).
-    const ArcNode& n = node(i);
+    // matrix (V* = 1) is A″ + e₁₂ wᵀ with w = ∂V/∂(x, δ) − D⁻¹t̂, whose
+    // inverse is A″⁻¹ − (A″⁻¹e₁₂)(wᵀA″⁻¹) / (1 + wᵀA″⁻¹e₁₂).
     ArcVector D;
     D << scale_, 1.0;
     const ArcMatrix inverse = D.asDiagonal() * n.augmented_inverse;
-    const ArcVector w = n.speed_gradient / speed_mps - n.tangent.cwiseQuotient(D);
+    const ArcVector w = n.speed_gradient - n.tangent.cwiseQuotient(D);
     const ArcVector column = inverse.col(kSteer);
     const double denominator = 1.0 + w.dot(column);
     if (!std::isfinite(denominator) || denominator == 0.0) return ArcMatrix::Constant(kNaN);

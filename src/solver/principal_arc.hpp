@@ -159,8 +159,10 @@ struct ArcNode {
     equilibrium::Jacobian inverse_jacobian = equilibrium::Jacobian::Constant(kNaN);
     ArcMatrix augmented_inverse;             // A⁻¹ with the node's own tangent, for the corrector
     // ∂V/∂(x, δ) at the node (equilibrium/speed_gradient.hpp), NaN without
-    // a turn centre: with A⁻¹ it gives the speed points' Newton matrix.
+    // a turn centre, and the inverse of the speed points' Newton matrix
+    // there for V* = 1 m/s (PrincipalArc::speed_inverse).
     ArcVector speed_gradient = ArcVector::Constant(kNaN);
+    ArcMatrix unit_speed_inverse = ArcMatrix::Constant(kNaN);
     NoTurnReason reason = NoTurnReason::none;  // not none: the node is inadmissible and ends the arc
 };
 
@@ -218,7 +220,9 @@ public:
     // A⁻¹ by Sherman and Morrison (the two matrices differ in their last
     // row and the scaling of the columns): exact at the node without a
     // linearisation or a factorisation. NaN where the node has no speed
-    // gradient or the update is singular.
+    // gradient or the update is singular. Formed for V* = 1 m/s with the
+    // node; V* scales the matrix's last row by 1/V*, so its inverse's last
+    // column by V*.
     ArcMatrix speed_inverse(std::size_t i, double speed_mps) const;
     // Between nodes i and i + 1 at θ (clamped to [0, 1]): the two nodes'
     // speed_inverse weighted 1 − θ and θ, which errs by O(h²) in the
@@ -263,6 +267,7 @@ private:
                                        ArcVector* speed_out = nullptr) const;
     std::optional<vehicle::Configuration> configuration(double steer_rad, double pitch_guess_rad) const;
     NoTurnReason fold_reason(const ArcNode& n) const;
+    ArcMatrix unit_speed_inverse(const ArcNode& n) const;
     double sense_steer(double steer_rad) const { return sense_ * steer_rad; }
 
     const vehicle::Vehicle& v_;

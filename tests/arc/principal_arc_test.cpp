@@ -421,10 +421,12 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
 //    the matrix defines: to 1e-6 of the gradient's size;
 //  - B rebuilt from the node's ∂r/∂x and gradient and the forward
 //    difference ∂r/∂δ: in the arc's scaled coordinates speed_inverse · B
-//    = I to 1e-9, or to 1e-11 / |dV/ds / V*| where that is larger: the
-//    update divides by 1 + wᵀA″⁻¹e₁₂ = (dV/ds)/V*, which vanishes at the
-//    speed's extrema, where B is singular (the walking-pace end at 35° has
-//    a node within 1e-6 of it, which errs by 3.3e-6). Leaving out the
+//    = I to 1e-7 (the update is formed once for V* = 1 m/s and its last
+//    column scaled by V*, here up to 84 m/s: 1e-8 at worst), or to
+//    1e-11 / |dV/ds / V*| where that is larger: the update divides by
+//    (dV/ds)/V*, which vanishes at the speed's extrema, where B is singular
+//    (the walking-pace end at 35° has a node within 1e-6 of it, which errs
+//    by 3.3e-6). Leaving out the
 //    update's correction misses by 1e4, leaving out the columns' scaling
 //    by 1e2.
 // (B⁻¹B with the independent gradient is not a fair test: where dV/ds is
@@ -480,7 +482,7 @@ TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
             // (dV/ds)/V*: B·D t̂ = e₁₂ (dV/ds)/V*, so B is singular at the
             // speed's extrema and the update divides by this.
             const double slope = n.speed_gradient.dot(D.cwiseProduct(n.tangent)) / speed_mps;
-            EXPECT_LT(error.cwiseAbs().maxCoeff(), std::max(1e-9, 1e-11 / std::abs(slope))) << where;
+            EXPECT_LT(error.cwiseAbs().maxCoeff(), std::max(1e-7, 1e-11 / std::abs(slope))) << where;
             ++nodes;
         }
     }
