@@ -222,9 +222,12 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     double& h = along ? step_down_ : step_up_;
     const ArcOptions::CorrectorControl& control = along ? options_.towards_high_speed : options_.towards_low_speed;
     const ArcNode& from = along ? down_.back() : (up_.empty() ? down_.front() : up_.back());
-    // Towards higher speed, the node before `from`, if any (ArcOptions:
-    // the corrector's Hermite start).
-    const ArcNode* before = along && down_.size() >= 2 ? &down_[down_.size() - 2] : nullptr;
+    // The node before `from` on this side of the seed, if any (the seed
+    // itself for the second node against the arc order): the corrector's
+    // Hermite start (ArcOptions).
+    const ArcNode* before = nullptr;
+    if (along && down_.size() >= 2) before = &down_[down_.size() - 2];
+    if (!along && !up_.empty()) before = up_.size() >= 2 ? &up_[up_.size() - 2] : &down_.front();
     auto give_up = [&] {
         stopped = true;
         if (end.reached) return false;  // past the end (stop_at_ends false): the end stands
@@ -248,16 +251,19 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     while (true) {
         const ArcVector y_predicted = from.y + (direction * h) * from.tangent;
         ArcVector y = y_predicted;
+        double before_length = kNaN;  // ‖from − before‖
         if (before != nullptr) {
             // The corrector's first iterate: the cubic Hermite through the
             // last two nodes, extrapolated h past `from` and put back on
             // the corrector's hyperplane; it is O(h⁴) from the node the
             // corrector converges to instead of the tangent's O(h²).
-            const double length = (from.y - before->y).norm();
-            const std::array<double, 4> w = hermite_weights(1.0 + h / length, length);
-            y = w[0] * before->y + w[1] * before->tangent + w[2] * from.y + w[3] * from.tangent;
+            before_length = (from.y - before->y).norm();
+            const std::array<double, 4> w = hermite_weights(1.0 + h / before_length, before_length);
+            y = w[0] * before->y + (direction * w[1]) * before->tangent + w[2] * from.y +
+                (direction * w[3]) * from.tangent;
             y -= from.tangent.dot(y - y_predicted) * from.tangent;
         }
+        const ArcVector y_start = y;
         std::optional<vehicle::Configuration> c;
         bool converged = false;
         int iterations = 0, refreshes = 0;
@@ -317,9 +323,29 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             if (h < options_.min_step) return give_up();
             continue;
         }
-        const bool accurate_predictor = along && (y - y_predicted).norm() <= options_.growth_predictor_error * h;
-        if (refreshes == 0 && (iterations <= control.growth_iterations || accurate_predictor)) {
-            h = std::min(h * options_.step_growth, options_.max_step);
+        if (!along && before != nullptr) {
+            // The new segment's Hermite error at mid-segment, estimated from
+            // the start's: extrapolating the cubic through the segment
+            // before (length L) to θ = 1 + r, r = h/L, errs by
+            // |y⁗| h⁴ (1 + r)²/(24 r²), interpolating the new one at its
+            // middle by |y⁗| h⁴/384.
+            const double r = h / before_length;
+            const double mid_error = (y - y_start).norm() * r * r / (16.0 * (1.0 + r) * (1.0 + r));
+            if (mid_error > options_.low_side_error_limit) {
+                h *= options_.step_shrink;
+                if (h < options_.min_step) return give_up();
+                continue;
+            }
+            const double growth4 = std::pow(options_.step_growth, 4);
+            if (refreshes == 0 && mid_error * growth4 <= options_.low_side_error_target) {
+                h = std::min(h * options_.step_growth, options_.max_step);
+            }
+        } else {
+            const bool accurate_predictor =
+                along && (y - y_predicted).norm() <= options_.growth_predictor_error * h;
+            if (refreshes == 0 && (iterations <= control.growth_iterations || accurate_predictor)) {
+                h = std::min(h * options_.step_growth, options_.max_step);
+            }
         }
 
         ArcNode n;

@@ -12,10 +12,10 @@
 // from the seed and only as far as asked:
 //   predictor  y⁺ = y_k + h t_k            (t_k the unit tangent at node k)
 //   corrector  r(x, δ) = 0,  t_k·(y − y⁺) = 0   (chord Newton on
-//              A_k = [∂r/∂x·S, ∂r/∂δ; t_kᵀ], S the scales), towards higher
-//              speed started from the cubic Hermite through nodes k − 1
-//              and k extrapolated to y⁺'s hyperplane (O(h⁴) from the node
-//              instead of O(h²): 1e-6–1e-5 of residual instead of 1e-4–1e-3)
+//              A_k = [∂r/∂x·S, ∂r/∂δ; t_kᵀ], S the scales), started
+//              from the cubic Hermite through nodes k − 1 and k
+//              extrapolated to y⁺'s hyperplane (O(h⁴) from the node instead
+//              of O(h²): 1e-6–1e-5 of residual instead of 1e-4–1e-3)
 //   tangent    A t = e₁₂ at the new node, normalised (t·t_k > 0 by
 //              construction, so the sense is kept through folds)
 // with ∂r/∂x exact (AutoDiff) and ∂r/∂δ by a forward difference (δ enters
@@ -91,15 +91,17 @@ struct ArcOptions {
     //    100 km/h at low roll a corrector from the tangent's start took five
     //    chord steps from a predictor only 2e-6 off (h = 0.011), and the
     //    steps stayed there without the rule.
-    //  - Towards lower speed: plain chord steps, 0.1 and 3. There the arc's
-    //    walking-pace end and a tyre's saturation can lie within 0.02° of
-    //    steer (−50° roll: the speed minimum at 17.87 km/h, δ = −23.95°, the
-    //    front tyre saturated at −23.97°), and which one the trace meets
-    //    first is decided at its nodes (the walking-pace end located to
-    //    walking_pace_resolution). Here the corrector starts at the tangent's
-    //    predictor: the Hermite start would let the steps grow (the growth
-    //    rule counts iterations) to where the interpolant errs by 1.2e-3
-    //    at 20–30° near walking pace, above predictor_trust (now ≤ 2.8e-4).
+    //  - Towards lower speed: plain chord steps, 0.1, from the Hermite start
+    //    (from the tangent's, and growth after 3 iterations, for the first
+    //    node past the seed); the step follows the start's error
+    //    (low_side_error_target and _limit above). The iteration rule with
+    //    the Hermite start let the steps grow to where the interpolant erred
+    //    by 1.2e-3 at 20–30° near walking pace, above predictor_trust. On
+    //    this side the arc's walking-pace end and a tyre's saturation can lie
+    //    within 0.02° of steer (−50° roll: the speed minimum at 17.87 km/h,
+    //    δ = −23.95°, the front tyre saturated at −23.97°); which one the
+    //    trace meets first is decided at its nodes, with the walking-pace end
+    //    located to walking_pace_resolution.
     struct CorrectorControl {
         bool broyden;
         double contraction;
@@ -108,6 +110,17 @@ struct ArcOptions {
     CorrectorControl towards_high_speed{true, 0.5, 5};
     CorrectorControl towards_low_speed{false, 0.1, 3};
     double growth_predictor_error = 1e-3;
+    // Towards lower speed (below) the step follows the Hermite start's
+    // error: the new segment's mid-segment error is estimated from it; a
+    // node whose estimate is above the limit is taken again with half the
+    // step, and the step grows when the estimate after growing would stay
+    // below the target. Measured against exact solves at mid-segment on the
+    // default bike at 5–57°, down to walking pace: ≤ 6.9e-6 (the estimate
+    // is low by up to 7 times near the walking-pace end, at 20–75° of
+    // steer), in 23–74 low-side nodes where the iteration rule below took
+    // 33–157 and erred by up to 2.8e-4.
+    double low_side_error_target = 1e-7;
+    double low_side_error_limit = 1e-6;
     double step_growth = 1.5;
     double step_shrink = 0.5;  // after a failed corrector
     // A corrector converges in this many chord iterations, or it
