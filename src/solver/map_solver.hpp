@@ -7,9 +7,9 @@
 // Each roll value is one task: its principal arc is traced once, as far as
 // the row needs, and every point of the row is solved exactly from it
 // (Newton starts at a polynomial predictor through the row's last points
-// when its root is the arc's, else at the arc's interpolant, with the
-// inverse Jacobian of the previous point of the row or of the nearest arc
-// node). A point is what
+// when its root is the arc's, else at the arc's interpolant, with chord
+// steps on the inverse Jacobian of the arc's two nodes around the point).
+// A point is what
 // `steadyturn point` gives at its (φ, δ), whatever the grid's step, because
 // both solve the same arc's crossing; and every point's work lies inside its
 // own row, so any number of threads gives the very same numbers.

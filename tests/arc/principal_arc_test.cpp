@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -384,13 +385,22 @@ TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
 // the arc's scales, A⁻¹A is the identity to 1e-9 (the matrices' entries span
 // 1e-3–1e3, so their products lose up to six of sixteen digits), and A⁻¹e₁₂
 // is t̂ itself. Every node of the arcs at 10°, 35° and 55°, 5–300 km/h.
+// The arcs at 10°, 35° and 55° of roll, traced over 5–300 km/h.
+std::vector<solver::PrincipalArc> arcs_over_5_to_300_kmh(const vehicle::Vehicle& v) {
+    std::vector<solver::PrincipalArc> arcs;
+    for (const double roll_deg : {10.0, 35.0, 55.0}) {
+        arcs.emplace_back(v, deg(roll_deg));
+        arcs.back().cover_speed(5.0 / 3.6);
+        arcs.back().cover_speed(300.0 / 3.6);
+    }
+    return arcs;
+}
+
 TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
     const vehicle::Vehicle v = default_bike();
     int nodes = 0;
-    for (const double roll_deg : {10.0, 35.0, 55.0}) {
-        solver::PrincipalArc arc(v, deg(roll_deg));
-        arc.cover_speed(5.0 / 3.6);
-        arc.cover_speed(300.0 / 3.6);
+    for (const solver::PrincipalArc& arc : arcs_over_5_to_300_kmh(v)) {
+        const double roll_deg = arc.roll_rad() * 180.0 / std::numbers::pi;
         const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
         for (std::size_t i = 0; i < arc.size(); ++i) {
             const solver::ArcNode& n = arc.node(i);
@@ -436,19 +446,17 @@ TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
     const vehicle::Vehicle v = default_bike();
     constexpr int kSteer = equilibrium::kSize;
     int nodes = 0;
-    for (const double roll_deg : {10.0, 35.0, 55.0}) {
-        solver::PrincipalArc arc(v, deg(roll_deg));
-        arc.cover_speed(5.0 / 3.6);
-        arc.cover_speed(300.0 / 3.6);
+    for (const solver::PrincipalArc& arc : arcs_over_5_to_300_kmh(v)) {
+        const double roll_deg = arc.roll_rad() * 180.0 / std::numbers::pi;
         const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
         solver::ArcVector D;
         D << scale, 1.0;
         for (std::size_t i = 0; i < arc.size(); ++i) {
             const solver::ArcNode& n = arc.node(i);
             const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
-            const auto c = vehicle::configure(v, deg(roll_deg), n.steer_rad, n.pitch_rad);
+            const auto c = vehicle::configure(v, arc.roll_rad(), n.steer_rad, n.pitch_rad);
             const double h_steer = solver::ArcOptions{}.steer_difference_rad;
-            const auto c_up = vehicle::configure(v, deg(roll_deg), n.steer_rad + h_steer, n.pitch_rad);
+            const auto c_up = vehicle::configure(v, arc.roll_rad(), n.steer_rad + h_steer, n.pitch_rad);
             ASSERT_TRUE(c && c_up);
             auto speed = [&](const vehicle::Configuration& at, const equilibrium::State& x) {
                 const std::optional<double> s = equilibrium::rear_speed(at, x);
