@@ -248,11 +248,18 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     if (static_cast<int>(size()) >= options_.max_nodes) return give_up();
 
     const double tolerance = options_.newton.residual_tolerance;
+    // Whether this step's corrector starts at the Hermite extrapolation; a
+    // corrector that fails from it is retried from the tangent's predictor
+    // at the same step before the step is halved (at 1° of roll and
+    // 340 km/h the extrapolation overshoots, and the halvings it caused
+    // took 2000 nodes to reach −1.2° of steer where the tangent's took
+    // 1079 to −3°).
+    bool hermite = before != nullptr;
     while (true) {
         const ArcVector y_predicted = from.y + (direction * h) * from.tangent;
         ArcVector y = y_predicted;
         double before_length = kNaN;  // ‖from − before‖
-        if (before != nullptr) {
+        if (hermite) {
             // The corrector's first iterate: the cubic Hermite through the
             // last two nodes, extrapolated h past `from` and put back on
             // the corrector's hyperplane; it is O(h⁴) from the node the
@@ -319,11 +326,16 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         // The corrector must stay near its predictor: farther than h it may
         // have left the branch.
         if (!converged || (y - y_predicted).norm() > h) {
+            if (hermite) {
+                hermite = false;
+                continue;
+            }
             h *= options_.step_shrink;
             if (h < options_.min_step) return give_up();
+            hermite = before != nullptr;
             continue;
         }
-        if (!along && before != nullptr) {
+        if (!along && hermite) {
             // The new segment's Hermite error at mid-segment, estimated from
             // the start's: extrapolating the cubic through the segment
             // before (length L) to θ = 1 + r, r = h/L, errs by
@@ -359,6 +371,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         if (!finish_node(n, from.tangent, evaluations)) {
             h *= options_.step_shrink;
             if (h < options_.min_step) return give_up();
+            hermite = before != nullptr;
             continue;
         }
         const bool fold = sense_steer(n.tangent[kSteer]) >= 0.0;
@@ -373,13 +386,20 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             // when the speed already rises there against the arc order (a
             // minimum between the two nodes, which the speeds alone miss
             // when the step jumps it). The step is halved until it is
-            // shorter than walking_pace_resolution; then the arc starts at
-            // `from`.
-            if (h > options_.walking_pace_resolution) {
+            // shorter than end_resolution; then the arc starts at `from`.
+            if (h > options_.end_resolution) {
                 h *= options_.step_shrink;
+                hermite = before != nullptr;
                 continue;
             }
             if (!reach_end(NoTurnReason::beyond_arc_start, false)) return false;
+        }
+        if (fold && n.reason == NoTurnReason::none && !end.reached && h > options_.end_resolution) {
+            // Past a turning point in δ: approached like the walking-pace end,
+            // so that its reason is read at the fold.
+            h *= options_.step_shrink;
+            hermite = before != nullptr;
+            continue;
         }
         (along ? down_ : up_).push_back(n);
         if (n.reason != NoTurnReason::none) return reach_end(n.reason, false);

@@ -66,12 +66,15 @@ struct ArcOptions {
     double first_step = 0.01;
     double max_step = 0.05;
     double min_step = 1e-7;
-    // The walking-pace end (the speed's minimum along the family) is
-    // approached by halving the step after a node that passed it, until
-    // the step is this short: the end is then known to 1e-5 of arclength
-    // (~6e-4° of steer) instead of to the step in use (up to 0.05), so that
-    // every turn before the minimum is on the arc and none after it.
-    double walking_pace_resolution = 1e-5;
+    // The walking-pace end (the speed's minimum along the family) and a
+    // turning point in δ are approached by halving the step after a node
+    // that passed them, until the step is this short: the end is then known
+    // to 1e-5 of arclength (~6e-4° of steer) instead of to the step in use
+    // (up to 0.05), so that every turn before the minimum is on the arc and
+    // none after it, and a fold's reason (the tyre nearer its peak) is read
+    // at the fold: at −49° on the default bike the two tyres' slope ratios
+    // cross 1e-3 of arclength past it (docs/model-choices.md).
+    double end_resolution = 1e-5;
     // How the corrector iterates and the step grows, on each side of the
     // seed. The step grows by `step_growth` after a corrector that converged
     // in at most `growth_iterations` chord steps without re-linearising;
@@ -101,7 +104,7 @@ struct ArcOptions {
     //    within 0.02° of steer (−50° roll: the speed minimum at 17.87 km/h,
     //    δ = −23.95°, the front tyre saturated at −23.97°); which one the
     //    trace meets first is decided at its nodes, with the walking-pace end
-    //    located to walking_pace_resolution.
+    //    located to end_resolution.
     struct CorrectorControl {
         bool broyden;
         double contraction;

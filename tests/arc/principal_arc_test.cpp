@@ -15,6 +15,7 @@
 #include "io/vehicle_loader.hpp"
 #include "equilibrium/residual.hpp"
 #include "equilibrium/speed_gradient.hpp"
+#include "equilibrium/tyre_law_derivatives.hpp"
 #include "solver/arc_point.hpp"
 #include "vehicle/configuration.hpp"
 #include "solver/map_solver.hpp"
@@ -498,14 +499,14 @@ TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
 }
 
 // The walking-pace end (the speed's minimum along the family, MODEL.md §6)
-// is located to ArcOptions::walking_pace_resolution, not to the step the
+// is located to ArcOptions::end_resolution, not to the step the
 // trace had there: against exact solves continued in δ from the arc's
 // slowest node in steps of 0.001° (warm starts, no arc; up to 0.05° or a
 // saturated tyre), the smallest speed lies within 0.002° of steer of that
 // node, at 50°, 54° and 57° of roll on
 // the default bike, where the walking-pace end is what ends the arc. With
-// the end left where the step found it (resolution 1) the node lies
-// 0.012°, 0.003° and 0.008° before the minimum.
+// the end left where the step found it (resolution 1) the node lies 0.003°
+// and 0.010° before the minimum at two of the three rolls.
 TEST(PrincipalArc, WalkingPaceEndIsTheSpeedMinimum) {
     const vehicle::Vehicle v = default_bike();
     for (const double roll_deg : {50.0, 54.0, 57.0}) {
@@ -528,6 +529,48 @@ TEST(PrincipalArc, WalkingPaceEndIsTheSpeedMinimum) {
         }
         EXPECT_LT(std::abs(slowest_steer - end.steer_rad), deg(0.002)) << roll_deg;
     }
+}
+
+// A turning point in δ is located to ArcOptions::end_resolution, and its
+// reason is read there: at −49° on the default bike the arc folds at
+// 4.5372° of steer (373 km/h) with both tyres near their peaks, and the
+// ratio of ∂F/∂λ to its value at zero slip is the front's 0.860 against the
+// rear's 0.881 at the fold, while 1e-3 of arclength past it the two have
+// crossed. Checked against exact solves continued in δ towards the fold in
+// steps of 1e-4° (warm starts, no arc): the last steer that solves lies
+// within 2e-4° of the arc's last node, and there the front's ratio is the
+// smaller. With the fold left where the step found it (resolution 1) the
+// reason read is the rear's.
+TEST(PrincipalArc, FoldReasonIsReadAtTheFold) {
+    const vehicle::Vehicle v = default_bike();
+    const double roll = deg(-49.0);
+    solver::PrincipalArc arc(v, roll);
+    arc.cover_steer(deg(8.0));
+    ASSERT_TRUE(arc.high_speed_end().reached && arc.high_speed_end().fold);
+    EXPECT_EQ(arc.high_speed_end().reason, NoTurnReason::tyre_saturated_front);
+    const solver::ArcNode& last = arc.node(arc.size() - 1);
+    // Continue in δ (countersteer: rising) from 0.005° before the fold.
+    double steer = last.steer_rad - deg(0.005);
+    PointResult p = solver::solve_point(v, roll, steer, {}, &last.x);
+    ASSERT_EQ(p.status, PointStatus::solved);
+    PointResult reached = p;
+    for (int k = 0; k < 200; ++k) {
+        steer += deg(1e-4);
+        p = solver::solve_point(v, roll, steer, {}, &reached.solution);
+        if (p.status != PointStatus::solved) break;
+        reached = p;
+    }
+    EXPECT_LT(std::abs(reached.steer_rad - last.steer_rad), deg(2e-4));
+    const std::optional<vehicle::Configuration> c = vehicle::configure(v, roll, reached.steer_rad, reached.pitch_rad);
+    ASSERT_TRUE(c);
+    auto ratio = [&](int i, double camber) {
+        const tyre::Tyre& t = i == 0 ? v.rear_wheel.tyre : v.front_wheel.tyre;
+        const equilibrium::WheelUnknowns& u = equilibrium::kWheelUnknowns[i];
+        const equilibrium::State& x = reached.solution;
+        return equilibrium::tyre_law_slopes(t, x[u.slip], camber, x[u.load], x[u.kappa]).dFy_dslip /
+               equilibrium::tyre_law_slopes(t, 0.0, camber, x[u.load], x[u.kappa]).dFy_dslip;
+    };
+    EXPECT_LT(ratio(1, c->front.camber_rad), ratio(0, c->rear.camber_rad));
 }
 
 // Towards higher speed the step grows where the predictor is accurate
