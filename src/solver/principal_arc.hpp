@@ -83,7 +83,7 @@ struct ArcOptions {
     // chord matrix's inverse by Broyden's formula.
     //  - Towards higher speed (the arc order): Broyden, 0.5, 5, from the
     //    Hermite start. The steps grow to where the Hermite interpolant's
-    //    error at mid-segment is 8e-6–1.3e-4 of the scaled unknowns on the
+    //    error at mid-segment is 1e-5–1.3e-4 of the scaled unknowns on the
     //    default bike at 5–57°, 8 times below predictor_trust, in 17–23
     //    nodes from the seed to 250 km/h. (With the tangent's start and
     //    0.3, 4: 5e-6–5e-5 in 25–32 nodes, and 6 % more instructions on the
