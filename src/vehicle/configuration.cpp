@@ -60,13 +60,13 @@ struct Pose {
     WheelPose front;
 };
 
-// What does not change while the pitch root is sought: the roll and steer
-// rotations and the wheels in the rear frame's nominal axes (the front
+// What does not change while the pitch root is sought: the roll, the steer
+// rotation and the wheels in the rear frame's nominal axes (the front
 // wheel's after the steer rotation about the axis through A).
 struct FixedParts {
     double sin_roll, cos_roll;
-    Eigen::Matrix3d roll;   // Rx(φ)
-    Eigen::Matrix3d steer;  // Rs(δ)
+    Eigen::Vector3d pitch_axis;  // Rx(φ) ŷ
+    Eigen::Matrix3d steer;       // Rs(δ)
     Eigen::Vector3d rear_centre;
     Eigen::Vector3d front_centre;      // A + Rs(δ) (W_f − A)
     Eigen::Vector3d front_spin_axis;   // Rs(δ) ŷ
@@ -76,7 +76,7 @@ FixedParts fixed_parts(const Vehicle& v, double roll, double steer) {
     FixedParts f;
     f.sin_roll = std::sin(roll);
     f.cos_roll = std::cos(roll);
-    f.roll << 1.0, 0.0, 0.0, 0.0, f.cos_roll, -f.sin_roll, 0.0, f.sin_roll, f.cos_roll;
+    f.pitch_axis = {0.0, f.cos_roll, f.sin_roll};
     f.steer = rotation_about(nominal_steer_axis(v), steer);
     const Eigen::Vector3d axis_point = nominal_steer_axis_point(v);
     f.rear_centre = {0.0, 0.0, -v.rear_wheel.tyre.geometry.outer_radius_m};
@@ -114,8 +114,7 @@ ContactHeight front_contact_height(const Vehicle& v, const FixedParts& fixed, do
     // its height moves as the wheel's material point there does: the pitch
     // turns the frame about a = Rx(φ) ŷ (∂/∂μ Rx(φ) Ry(μ) X = a × Rx(φ) Ry(μ) X),
     // and d(P_f·ẑ − P_r·ẑ)/dμ = ẑ·(a × (P_f − P_r)).
-    const Eigen::Vector3d axis = fixed.roll * kRight;
-    return {front.z() - rear.z(), kDown.dot(axis.cross(front - rear))};
+    return {front.z() - rear.z(), kDown.dot(fixed.pitch_axis.cross(front - rear))};
 }
 
 // Everything that follows from (φ, δ, μ).
