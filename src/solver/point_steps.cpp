@@ -45,6 +45,15 @@ bool all_rigid(const vehicle::Vehicle& v) {
            v.front_wheel.tyre.kind == tyre::TyreModelKind::rigid;
 }
 
+const State& evaluate_recorded(const vehicle::Vehicle& v, const vehicle::Configuration& c, const State& x,
+                               equilibrium::TyreLaws laws, LastEvaluation& last) {
+    last.valid = false;  // not until the evaluation is done
+    last.residual = equilibrium::residual(v, c, x, laws, last.dynamics);
+    std::memcpy(last.x.data(), x.data(), sizeof(double) * equilibrium::kSize);
+    last.valid = true;
+    return last.residual;
+}
+
 NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration& c, State& x,
                          equilibrium::TyreLaws laws, const QuasiNewtonOptions& options, Jacobian& inverse,
                          LastEvaluation* last, const LastEvaluation* start) {
@@ -58,11 +67,7 @@ NewtonSummary run_newton(const vehicle::Vehicle& v, const vehicle::Configuration
             r = start->residual;
             if (last != nullptr) *last = *start;
         } else if (last != nullptr) {
-            last->valid = false;  // not until the evaluation is done
-            r = equilibrium::residual(v, c, xt, laws, last->dynamics);
-            last->residual = r;
-            std::memcpy(last->x.data(), xt.data(), sizeof(double) * equilibrium::kSize);
-            last->valid = true;
+            r = evaluate_recorded(v, c, xt, laws, *last);
         } else {
             r = equilibrium::residual(v, c, xt, laws);
         }

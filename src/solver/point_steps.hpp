@@ -31,6 +31,12 @@ struct LastEvaluation {
     }
 };
 
+// The residual at x in c with `laws`, recorded in `last` with the dynamics
+// it was assembled from; returns last.residual.
+const equilibrium::State& evaluate_recorded(const vehicle::Vehicle& v, const vehicle::Configuration& c,
+                                            const equilibrium::State& x, equilibrium::TyreLaws laws,
+                                            LastEvaluation& last);
+
 // Newton on the residual of MODEL.md §6, computing the Jacobian (about seven
 // residuals' worth) only where a step needs it (solver/quasi_newton.hpp);
 // `inverse` in and out as quasi_newton_solve's `inverse_jacobian`.

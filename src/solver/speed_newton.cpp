@@ -37,10 +37,7 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
         pitch = c->pitch_rad;
         if (J == nullptr) {
             const std::optional<double> speed = rear_speed(*c, x);
-            last.residual = residual(v, *c, x, TyreLaws::vehicle, last.dynamics);
-            last.x = x;
-            last.valid = true;
-            F.head<kSize>() = last.residual;
+            F.head<kSize>() = evaluate_recorded(v, *c, x, TyreLaws::vehicle, last);
             F[kSteer] = (speed ? *speed : kNaN) / speed_mps - 1.0;
             return;
         }
