@@ -63,6 +63,7 @@ PrincipalArc::PrincipalArc(const vehicle::Vehicle& v, double roll_rad, const Arc
     for (const int k : {kLoadRear, kLoadFront, kLateralRear, kLateralFront, kLongitudinalRear, kLongitudinalFront}) {
         scale_[k] = weight_N;
     }
+    y_scale_ << scale_, 1.0;
     if (!seed()) {
         low_end_ = high_end_ = empty_end();
     }
@@ -192,8 +193,7 @@ ArcMatrix PrincipalArc::unit_speed_inverse(const ArcNode& n) const {
     // is A″D with A″ = [∂r/∂x, ∂r/∂δ; t̂ᵀD⁻¹], so A″⁻¹ = D A⁻¹; the speed
     // matrix (V* = 1) is A″ + e₁₂ wᵀ with w = ∂V/∂(x, δ) − D⁻¹t̂, whose
     // inverse is A″⁻¹ − (A″⁻¹e₁₂)(wᵀA″⁻¹) / (1 + wᵀA″⁻¹e₁₂).
-    ArcVector D;
-    D << scale_, 1.0;
+    const ArcVector& D = y_scale_;
     const ArcMatrix inverse = D.asDiagonal() * n.augmented_inverse;
     const ArcVector w = n.speed_gradient - n.tangent.cwiseQuotient(D);
     const ArcVector column = inverse.col(kSteer);
@@ -211,7 +211,9 @@ equilibrium::Jacobian PrincipalArc::inverse_jacobian_between(std::size_t i, doub
 
 ArcMatrix PrincipalArc::speed_inverse_between(std::size_t i, double theta, double speed_mps) const {
     const double t = std::clamp(theta, 0.0, 1.0);
-    return (1.0 - t) * speed_inverse(i, speed_mps) + t * speed_inverse(i + 1, speed_mps);
+    ArcMatrix inverse = (1.0 - t) * node(i).unit_speed_inverse + t * node(i + 1).unit_speed_inverse;
+    inverse.col(kSteer) *= speed_mps;
+    return inverse;
 }
 
 bool PrincipalArc::step(int direction, int& evaluations) {
@@ -255,6 +257,13 @@ bool PrincipalArc::step(int direction, int& evaluations) {
     // took 2000 nodes to reach −1.2° of steer where the tangent's took
     // 1079 to −3°).
     bool hermite = before != nullptr;
+    // The step tried again at half its length (from the Hermite start when
+    // there is one); false once it is below min_step.
+    auto shorter = [&] {
+        h *= options_.step_shrink;
+        hermite = before != nullptr;
+        return h >= options_.min_step;
+    };
     while (true) {
         const ArcVector y_predicted = from.y + (direction * h) * from.tangent;
         ArcVector y = y_predicted;
@@ -330,9 +339,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
                 hermite = false;
                 continue;
             }
-            h *= options_.step_shrink;
-            if (h < options_.min_step) return give_up();
-            hermite = before != nullptr;
+            if (!shorter()) return give_up();
             continue;
         }
         if (!along && hermite) {
@@ -344,8 +351,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             const double r = h / before_length;
             const double mid_error = (y - y_start).norm() * r * r / (16.0 * (1.0 + r) * (1.0 + r));
             if (mid_error > options_.low_side_error_limit) {
-                h *= options_.step_shrink;
-                if (h < options_.min_step) return give_up();
+                if (!shorter()) return give_up();
                 continue;
             }
             const double growth4 = std::pow(options_.step_growth, 4);
@@ -369,16 +375,12 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         n.speed_mps = rear_speed_mps(*c, n.x, d);
         n.reason = classify(v_, *c, n.x, d);
         if (!finish_node(n, from.tangent, evaluations)) {
-            h *= options_.step_shrink;
-            if (h < options_.min_step) return give_up();
-            hermite = before != nullptr;
+            if (!shorter()) return give_up();
             continue;
         }
         const bool fold = sense_steer(n.tangent[kSteer]) >= 0.0;
         // dV/ds in arc order at the node: ∂V/∂(x, δ) along the tangent.
-        ArcVector D;
-        D << scale_, 1.0;
-        const double speed_slope = n.speed_gradient.dot(D.cwiseProduct(n.tangent));
+        const double speed_slope = n.speed_gradient.dot(y_scale_.cwiseProduct(n.tangent));
         if (!along && (n.speed_mps >= from.speed_mps || speed_slope <= 0.0) && !end.reached) {
             // Traced back past the walking-pace end, where the speed along
             // the family has its minimum (at very large steer it rises
@@ -387,18 +389,12 @@ bool PrincipalArc::step(int direction, int& evaluations) {
             // minimum between the two nodes, which the speeds alone miss
             // when the step jumps it). The step is halved until it is
             // shorter than end_resolution; then the arc starts at `from`.
-            if (h > options_.end_resolution) {
-                h *= options_.step_shrink;
-                hermite = before != nullptr;
-                continue;
-            }
+            if (h > options_.end_resolution && shorter()) continue;
             if (!reach_end(NoTurnReason::beyond_arc_start, false)) return false;
         }
-        if (fold && n.reason == NoTurnReason::none && !end.reached && h > options_.end_resolution) {
+        if (fold && n.reason == NoTurnReason::none && !end.reached && h > options_.end_resolution && shorter()) {
             // Past a turning point in δ: approached like the walking-pace end,
             // so that its reason is read at the fold.
-            h *= options_.step_shrink;
-            hermite = before != nullptr;
             continue;
         }
         (along ? down_ : up_).push_back(n);

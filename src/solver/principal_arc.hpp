@@ -291,6 +291,7 @@ private:
     double sense_;  // +1 right-hand turn (φ > 0), −1 left
     ArcOptions options_;
     equilibrium::State scale_;
+    ArcVector y_scale_;  // (scale_, 1): z = (x, δ) is y_scale_ ∘ y
     std::vector<ArcNode> up_;    // traced against the arc order from the seed, in tracing order
     std::vector<ArcNode> down_;  // the seed, then along the arc order
     double step_up_, step_down_;
