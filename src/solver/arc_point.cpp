@@ -31,22 +31,27 @@ Outcome end_outcome(const ArcEnd& end) {
     return {end.status, end.reason};
 }
 
+// The exact solve at δ from `start`, in the configuration the arc forms
+// with its roll geometry and the pitch guess of the segment's nodes at θ.
+PointResult solve_from(const vehicle::Vehicle& v, const PrincipalArc& arc, std::size_t segment, double theta,
+                       double steer_rad, const PointOptions& options, const State& start, Jacobian& inverse) {
+    const double t = std::clamp(theta, 0.0, 1.0);
+    const double pitch_guess_rad = segment + 1 < arc.size()
+                                       ? (1.0 - t) * arc.node(segment).pitch_rad + t * arc.node(segment + 1).pitch_rad
+                                       : arc.node(segment).pitch_rad;
+    const std::optional<vehicle::Configuration> c = arc.configuration(steer_rad, pitch_guess_rad);
+    // No pitch root: solve_point says so.
+    if (!c) return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
+    return solve_point_in(v, *c, options, start, &inverse);
+}
+
 // The exact solve at δ from the arc's interpolant at (segment, θ);
 // `inverse` in (NaN: the arc's there) and out.
 PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t segment, double theta,
                      double steer_rad, const PointOptions& options, Jacobian& inverse) {
     const State start = arc.unknowns(arc.between(segment, theta));
     if (!inverse.allFinite()) inverse = arc.inverse_jacobian_between(segment, theta);
-    return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
-}
-
-// The inverse of the leading kSize × kSize block J of a matrix B from B⁻¹ =
-// [P, q; rᵀ, s]: J⁻¹ = P − q rᵀ / s (block inversion); NaN where s = 0.
-Jacobian leading_block_inverse(const ArcMatrix& inverse) {
-    constexpr int n = equilibrium::kSize;
-    const double s = inverse(n, n);
-    if (s == 0.0) return Jacobian::Constant(kNaN);
-    return inverse.topLeftCorner<n, n>() - inverse.topRightCorner<n, 1>() * inverse.bottomLeftCorner<1, n>() / s;
+    return solve_from(v, arc, segment, theta, steer_rad, options, start, inverse);
 }
 
 // The speed point by Newton on (x, δ) (solver/speed_newton.hpp) inside the
@@ -73,7 +78,7 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, Pr
     }
     ArcMatrix augmented_inverse = arc.speed_inverse_between(segment, theta, speed_mps);
     const SpeedNewtonResult s =
-        solve_speed_newton(v, arc.roll_rad(), speed_mps, start, a.pitch_rad, options.arc, augmented_inverse);
+        solve_speed_newton(v, arc.geometry(), speed_mps, start, a.pitch_rad, options.arc, augmented_inverse);
     evaluations += s.residual_evaluations;
     if (!s.converged) return std::nullopt;
     const double steer = s.z[equilibrium::kSize];
@@ -117,7 +122,7 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
     if (predicted != nullptr && predicted->allFinite()) {
         const State on_arc = arc.unknowns(arc.between(crossing->first, crossing->second));
         Jacobian tried = inverse;
-        PointResult p = solve_point(v, arc.roll_rad(), steer_rad, options, predicted, &tried);
+        PointResult p = solve_from(v, arc, crossing->first, crossing->second, steer_rad, options, *predicted, tried);
         evaluations += p.residual_evaluations;
         if (p.status == PointStatus::solved && arc.distance(p.solution, on_arc) < options.arc.predictor_trust) {
             if (inverse_jacobian != nullptr) *inverse_jacobian = tried;

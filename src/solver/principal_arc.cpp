@@ -50,6 +50,7 @@ std::array<double, 4> hermite_weights(double theta, double length) {
 PrincipalArc::PrincipalArc(const vehicle::Vehicle& v, double roll_rad, const ArcOptions& options)
     : v_(v),
       roll_rad_(roll_rad),
+      geometry_(v, roll_rad),
       sense_(roll_rad >= 0.0 ? 1.0 : -1.0),
       options_(options),
       step_up_(options.first_step),
@@ -91,7 +92,7 @@ ArcEnd PrincipalArc::empty_end() {
 }
 
 std::optional<vehicle::Configuration> PrincipalArc::configuration(double steer_rad, double pitch_guess_rad) const {
-    return vehicle::configure(v_, roll_rad_, steer_rad, pitch_guess_rad);
+    return vehicle::configure(v_, geometry_, steer_rad, pitch_guess_rad);
 }
 
 State PrincipalArc::unknowns(const ArcVector& y) const { return y.head<kSize>().cwiseProduct(scale_); }
@@ -131,7 +132,7 @@ bool PrincipalArc::seed() {
 }
 
 std::optional<ArcMatrix> PrincipalArc::augmented(const State& x, double steer_rad, double pitch_rad,
-                                                  Jacobian* J_out, int& evaluations, ArcVector* speed_out) const {
+                                                  int& evaluations, ArcVector* speed_out) const {
     const std::optional<vehicle::Configuration> c = configuration(steer_rad, pitch_rad);
     const std::optional<vehicle::Configuration> c_shifted =
         configuration(steer_rad + options_.steer_difference_rad, pitch_rad);
@@ -145,7 +146,6 @@ std::optional<ArcMatrix> PrincipalArc::augmented(const State& x, double steer_ra
     A.topLeftCorner<kSize, kSize>() = J * scale_.asDiagonal();
     A.topRightCorner<kSize, 1>() = (r_shifted - r) / options_.steer_difference_rad;
     A.bottomRows<1>().setZero();
-    if (J_out != nullptr) *J_out = J;
     if (speed_out != nullptr) {
         const auto speed = equilibrium::speed_gradient(*c, *c_shifted, options_.steer_difference_rad, x);
         *speed_out = speed ? speed->gradient : ArcVector::Constant(kNaN);
@@ -154,8 +154,7 @@ std::optional<ArcMatrix> PrincipalArc::augmented(const State& x, double steer_ra
 }
 
 bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, int& evaluations) {
-    Jacobian J;
-    std::optional<ArcMatrix> A = augmented(n.x, n.steer_rad, n.pitch_rad, &J, evaluations, &n.speed_gradient);
+    std::optional<ArcMatrix> A = augmented(n.x, n.steer_rad, n.pitch_rad, evaluations, &n.speed_gradient);
     if (!A) return false;
     // Tangent: A t = e₁₂ with the previous tangent as the last row, so that
     // t·t_previous = 1 > 0 keeps the sense of travel; t is the last column
@@ -170,7 +169,6 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
     // Morrison's A⁻¹ − t (dᵀA⁻¹) / (1 + d·t); the denominator is t̂·t = ‖t‖.
     const ArcVector d = n.tangent - previous_tangent;
     n.augmented_inverse = inverse - (t / (1.0 + d.dot(t))) * (d.transpose() * inverse);
-    n.jacobian = J;
     n.unit_speed_inverse = unit_speed_inverse(n);
     return n.augmented_inverse.allFinite();
 }
@@ -178,8 +176,18 @@ bool PrincipalArc::finish_node(ArcNode& n, const ArcVector& previous_tangent, in
 const equilibrium::Jacobian& PrincipalArc::inverse_jacobian(std::size_t i) {
     // node(i)'s own mapping of the index, on this (non-const) arc.
     ArcNode& n = const_cast<ArcNode&>(std::as_const(*this).node(i));
-    if (!n.inverse_jacobian.allFinite()) n.inverse_jacobian = n.jacobian.inverse();
+    if (!n.inverse_jacobian.allFinite()) {
+        // A = [∂r/∂x·S, ∂r/∂δ; t̂ᵀ]: (∂r/∂x)⁻¹ = S (∂r/∂x·S)⁻¹.
+        n.inverse_jacobian = scale_.asDiagonal() * leading_block_inverse(n.augmented_inverse);
+    }
     return n.inverse_jacobian;
+}
+
+equilibrium::Jacobian leading_block_inverse(const ArcMatrix& inverse) {
+    constexpr int n = equilibrium::kSize;
+    const double s = inverse(n, n);
+    if (s == 0.0) return equilibrium::Jacobian::Constant(kNaN);
+    return inverse.topLeftCorner<n, n>() - inverse.topRightCorner<n, 1>() * inverse.bottomLeftCorner<1, n>() / s;
 }
 
 ArcMatrix PrincipalArc::speed_inverse(std::size_t i, double speed_mps) const {
@@ -307,7 +315,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
                 // The chord matrix no longer contracts well: linearise here
                 // (a Newton step), at most `corrector_refreshes` times.
                 if (refreshes >= options_.corrector_refreshes || norm > previous_norm) break;
-                std::optional<ArcMatrix> A = augmented(unknowns(y), y[kSteer], c->pitch_rad, nullptr, evaluations);
+                std::optional<ArcMatrix> A = augmented(unknowns(y), y[kSteer], c->pitch_rad, evaluations);
                 if (!A) break;
                 A->bottomRows<1>() = from.tangent.transpose();
                 inverse = A->inverse();

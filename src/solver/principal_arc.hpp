@@ -170,8 +170,7 @@ struct ArcNode {
     double pitch_rad = 0.0;
     ArcVector y;        // scaled (x, δ)
     ArcVector tangent;  // unit, in arc order (towards higher speed)
-    equilibrium::Jacobian jacobian;          // ∂r/∂x at the node; its inverse: PrincipalArc::inverse_jacobian
-    // That inverse once formed (NaN until then).
+    // (∂r/∂x)⁻¹ at the node once formed (NaN until then): PrincipalArc::inverse_jacobian.
     equilibrium::Jacobian inverse_jacobian = equilibrium::Jacobian::Constant(kNaN);
     ArcMatrix augmented_inverse;             // A⁻¹ with the node's own tangent, for the corrector
     // ∂V/∂(x, δ) at the node (equilibrium/speed_gradient.hpp), NaN without
@@ -194,11 +193,19 @@ struct ArcEnd {
     bool fold = false;
 };
 
+// The inverse of the leading kSize × kSize block J of a matrix B from B⁻¹ =
+// [P, q; rᵀ, s]: J⁻¹ = P − q rᵀ / s (block inversion); NaN where s = 0.
+equilibrium::Jacobian leading_block_inverse(const ArcMatrix& inverse);
+
 class PrincipalArc {
 public:
     PrincipalArc(const vehicle::Vehicle& v, double roll_rad, const ArcOptions& options = {});
 
     double roll_rad() const { return roll_rad_; }
+    // What the arc's configurations share (vehicle/configuration.hpp), and
+    // the configuration at δ of this roll with the pitch root nearest the guess.
+    const vehicle::RollGeometry& geometry() const { return geometry_; }
+    std::optional<vehicle::Configuration> configuration(double steer_rad, double pitch_guess_rad) const;
     // No seed solved: the arc is empty at this roll.
     bool empty() const { return down_.empty(); }
 
@@ -222,7 +229,9 @@ public:
         return i < up_.size() ? up_[up_.size() - 1 - i] : down_[i - up_.size()];
     }
     // (∂r/∂x)⁻¹ at node i, for the exact solves' chord steps: formed when
-    // first asked for (a map row asks at one or two of its arc's nodes).
+    // first asked for (a map row asks at one or two of its arc's nodes),
+    // from the node's A⁻¹ by block inversion (A's leading block is ∂r/∂x·S)
+    // instead of inverting ∂r/∂x: 0.3 k instructions instead of 24 k.
     const equilibrium::Jacobian& inverse_jacobian(std::size_t i);
     // Between nodes i and i + 1 at θ (clamped to [0, 1]): their
     // inverse_jacobian weighted 1 − θ and θ (node i's alone at the last
@@ -279,15 +288,14 @@ private:
     // `speed_out` (optional): the speed gradient at (x, δ), NaN without a
     // turn centre.
     std::optional<ArcMatrix> augmented(const equilibrium::State& x, double steer_rad, double pitch_rad,
-                                       equilibrium::Jacobian* J_out, int& evaluations,
-                                       ArcVector* speed_out = nullptr) const;
-    std::optional<vehicle::Configuration> configuration(double steer_rad, double pitch_guess_rad) const;
+                                       int& evaluations, ArcVector* speed_out = nullptr) const;
     NoTurnReason fold_reason(const ArcNode& n) const;
     ArcMatrix unit_speed_inverse(const ArcNode& n) const;
     double sense_steer(double steer_rad) const { return sense_ * steer_rad; }
 
     const vehicle::Vehicle& v_;
     double roll_rad_;
+    vehicle::RollGeometry geometry_;
     double sense_;  // +1 right-hand turn (φ > 0), −1 left
     ArcOptions options_;
     equilibrium::State scale_;

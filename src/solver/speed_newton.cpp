@@ -17,7 +17,7 @@ constexpr double kChordContraction = 0.3;
 
 }  // namespace
 
-SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad, double speed_mps,
+SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, const vehicle::RollGeometry& roll, double speed_mps,
                                      const ArcVector& start, double pitch_guess_rad, const ArcOptions& options,
                                      ArcMatrix& inverse) {
     using namespace equilibrium;
@@ -32,7 +32,7 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
         last.valid = false;
         const double steer = z[kSteer];
         const State x = z.head<kSize>();
-        c = vehicle::configure(v, roll_rad, steer, pitch);
+        c = vehicle::configure(v, roll, steer, pitch);
         if (!c) return;
         pitch = c->pitch_rad;
         if (J == nullptr) {
@@ -43,7 +43,7 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad,
         }
         ++linearisations;
         const double h = options.steer_difference_rad;
-        const std::optional<vehicle::Configuration> c_shifted = vehicle::configure(v, roll_rad, steer + h, pitch);
+        const std::optional<vehicle::Configuration> c_shifted = vehicle::configure(v, roll, steer + h, pitch);
         if (!c_shifted) return;
         State r;
         Jacobian Jx;

@@ -40,7 +40,7 @@ struct SpeedNewtonResult {
 // `start` (x, δ) near the turn; `pitch_guess_rad` the pitch near it (warm
 // pitch roots); `inverse` in and out as quasi_newton_solve's: the inverse of
 // the augmented Jacobian near the start, or NaN to linearise there.
-SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, double roll_rad, double speed_mps,
+SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, const vehicle::RollGeometry& roll, double speed_mps,
                                      const ArcVector& start, double pitch_guess_rad, const ArcOptions& options,
                                      ArcMatrix& inverse);
 

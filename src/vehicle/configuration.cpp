@@ -1,6 +1,7 @@
 #include "vehicle/configuration.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "vehicle/rider_pose.hpp"
 
@@ -72,10 +73,10 @@ struct FixedParts {
     Eigen::Vector3d front_spin_axis;   // Rs(δ) ŷ
 };
 
-FixedParts fixed_parts(const Vehicle& v, double roll, double steer) {
+FixedParts fixed_parts(const Vehicle& v, double sin_roll, double cos_roll, double steer) {
     FixedParts f;
-    f.sin_roll = std::sin(roll);
-    f.cos_roll = std::cos(roll);
+    f.sin_roll = sin_roll;
+    f.cos_roll = cos_roll;
     f.pitch_axis = {0.0, f.cos_roll, f.sin_roll};
     f.steer = rotation_about(nominal_steer_axis(v), steer);
     const Eigen::Vector3d axis_point = nominal_steer_axis_point(v);
@@ -183,15 +184,40 @@ std::optional<double> pitch_root_of(const Vehicle& v, const FixedParts& fixed, d
     return std::nullopt;
 }
 
+// RollGeometry's slot of the side s = −1, 0, +1.
+std::size_t side_index(double inside) { return inside < 0.0 ? 0 : inside == 0.0 ? 1 : 2; }
+
 }  // namespace
 
+RollGeometry::RollGeometry(const Vehicle& v, double roll_rad)
+    : roll_rad_(roll_rad), sin_roll_(std::sin(roll_rad)), cos_roll_(std::cos(roll_rad)) {
+    // inside_sign reads δ only through its sign, and only at φ = 0.
+    for (const double steer_sign : {1.0, -1.0, 0.0}) {
+        const double inside = inside_sign(v, roll_rad, steer_sign);
+        std::optional<RigidBody>& body = rear_body_[side_index(inside)];
+        if (!body) body = rear_frame_body(v, inside);
+    }
+}
+
+const RigidBody& RollGeometry::rear_body(double inside) const {
+    const std::optional<RigidBody>& body = rear_body_[side_index(inside)];
+    if (!body) throw std::logic_error("RollGeometry: a rider side this roll does not have");
+    return *body;
+}
+
 std::optional<double> pitch_root(const Vehicle& v, double roll_rad, double steer_rad, double pitch_guess_rad) {
-    return pitch_root_of(v, fixed_parts(v, roll_rad, steer_rad), pitch_guess_rad);
+    return pitch_root_of(v, fixed_parts(v, std::sin(roll_rad), std::cos(roll_rad), steer_rad), pitch_guess_rad);
 }
 
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
                                        double pitch_guess_rad) {
-    const FixedParts fixed = fixed_parts(v, roll_rad, steer_rad);
+    return configure(v, RollGeometry(v, roll_rad), steer_rad, pitch_guess_rad);
+}
+
+std::optional<Configuration> configure(const Vehicle& v, const RollGeometry& roll, double steer_rad,
+                                       double pitch_guess_rad) {
+    const double roll_rad = roll.roll_rad();
+    const FixedParts fixed = fixed_parts(v, roll.sin_roll(), roll.cos_roll(), steer_rad);
     const std::optional<double> root = pitch_root_of(v, fixed, pitch_guess_rad);
     if (!root) return std::nullopt;
     const double pitch = *root;
@@ -211,7 +237,7 @@ std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double
     c.steer_axis = pose.rear_rotation * nominal_steer_axis(v);
     c.rider_inside = inside_sign(v, roll_rad, steer_rad);
     if (v.rider && c.rider_inside != 0.0) c.rider_pose = v.rider->pose;
-    const RigidBody rear_body = rear_frame_body(v, c.rider_inside);
+    const RigidBody& rear_body = roll.rear_body(c.rider_inside);
     c.rear_frame_mass_kg = rear_body.mass_kg;
     c.rear_frame_centre_m = c.rear_point(rear_body.centre_m);
     c.front_frame_centre_m = c.front_point(v.front_frame.centre_m);

@@ -4,6 +4,7 @@
 // keeps both tyres on the road. Purely geometric: no speed, no forces.
 
 #include <Eigen/Dense>
+#include <array>
 #include <optional>
 
 #include "vehicle/vehicle.hpp"
@@ -62,10 +63,34 @@ struct Configuration {
 Eigen::Vector3d nominal_steer_axis_point(const Vehicle& v);
 Eigen::Vector3d nominal_steer_axis(const Vehicle& v);
 
+// What every configuration at one roll φ shares: φ's sine and cosine and
+// the rear-frame body with the rider posed to each side MODEL.md §11 allows
+// at that roll (inside_sign: one side unless φ = 0). A principal arc forms
+// it once for all its configurations instead of at every one (the rider's
+// pose and the combined body are 0.6 k of a configuration's 4.5 k
+// instructions). Built from one vehicle, for configurations of that vehicle.
+class RollGeometry {
+public:
+    RollGeometry(const Vehicle& v, double roll_rad);
+    double roll_rad() const { return roll_rad_; }
+    double sin_roll() const { return sin_roll_; }
+    double cos_roll() const { return cos_roll_; }
+    // The rear frame with the rider posed towards `inside`, one of the sides
+    // inside_sign gives at this roll (std::logic_error otherwise).
+    const RigidBody& rear_body(double inside) const;
+
+private:
+    double roll_rad_, sin_roll_, cos_roll_;
+    std::array<std::optional<RigidBody>, 3> rear_body_;  // s = −1, 0, +1 at s + 1
+};
+
 // The configuration at (φ, δ), with μ the root of P_f·ẑ = 0 nearest to
 // `pitch_guess_rad` (0 unless warm-started). Empty when no root is found
 // within the search range (status `no_pitch_root`).
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
+                                       double pitch_guess_rad = 0.0);
+// The same at the roll of `roll`, formed from `v`: the same numbers bit for bit.
+std::optional<Configuration> configure(const Vehicle& v, const RollGeometry& roll, double steer_rad,
                                        double pitch_guess_rad = 0.0);
 
 // Only the pitch μ of that configuration (the same root from the same guess),

@@ -353,7 +353,7 @@ TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
             start.head<equilibrium::kSize>() = arc.unknowns(start);
             solver::ArcMatrix inverse = solver::ArcMatrix::Constant(kNaN);
             const solver::SpeedNewtonResult s =
-                solver::solve_speed_newton(v, arc.roll_rad(), speed, start, a.pitch_rad, solver::ArcOptions{}, inverse);
+                solver::solve_speed_newton(v, arc.geometry(), speed, start, a.pitch_rad, solver::ArcOptions{}, inverse);
             const std::string where = std::to_string(roll_deg) + " deg, " + std::to_string(kmh) + " km/h";
             ASSERT_TRUE(s.converged) << where;
             ASSERT_TRUE(s.configuration.has_value()) << where;
@@ -387,6 +387,16 @@ TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
 // 1e-3–1e3, so their products lose up to six of sixteen digits), and A⁻¹e₁₂
 // is t̂ itself. Every node of the arcs at 10°, 35° and 55°, 5–300 km/h.
 // The arcs at 10°, 35° and 55° of roll, traced over 5–300 km/h.
+// ∂r/∂x at an arc node, linearised afresh (the node keeps only inverses).
+equilibrium::Jacobian jacobian_at(const vehicle::Vehicle& v, const solver::PrincipalArc& arc, const solver::ArcNode& n) {
+    const auto c = vehicle::configure(v, arc.roll_rad(), n.steer_rad, n.pitch_rad);
+    if (!c) return equilibrium::Jacobian::Constant(kNaN);
+    equilibrium::State r;
+    equilibrium::Jacobian J;
+    equilibrium::linearise(v, *c, n.x, equilibrium::TyreLaws::vehicle, r, J);
+    return J;
+}
+
 std::vector<solver::PrincipalArc> arcs_over_5_to_300_kmh(const vehicle::Vehicle& v) {
     std::vector<solver::PrincipalArc> arcs;
     for (const double roll_deg : {10.0, 35.0, 55.0}) {
@@ -406,7 +416,7 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
         for (std::size_t i = 0; i < arc.size(); ++i) {
             const solver::ArcNode& n = arc.node(i);
             if (std::abs(n.tangent[equilibrium::kSize]) < 1e-3) continue;  // ∂r/∂δ not recoverable so
-            const equilibrium::Jacobian scaled = n.jacobian * scale.asDiagonal();
+            const equilibrium::Jacobian scaled = jacobian_at(v, arc, n) * scale.asDiagonal();
             solver::ArcMatrix A;
             A.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = scaled;
             A.topRightCorner<equilibrium::kSize, 1>() =
@@ -415,6 +425,29 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
             const std::string where = std::to_string(roll_deg) + " deg, node " + std::to_string(i);
             EXPECT_LT((n.augmented_inverse * A - solver::ArcMatrix::Identity()).cwiseAbs().maxCoeff(), 1e-9) << where;
             EXPECT_LT((n.augmented_inverse.col(equilibrium::kSize) - n.tangent).norm(), 1e-12) << where;
+            ++nodes;
+        }
+    }
+    EXPECT_GT(nodes, 30);
+}
+
+// A node's (∂r/∂x)⁻¹ comes from its corrector inverse A⁻¹ by block
+// inversion (A's leading block is ∂r/∂x·S): against ∂r/∂x linearised afresh
+// at every node of the arcs at 10°, 35° and 55°, 5–300 km/h, in the scaled
+// coordinates, S⁻¹ J⁻¹ J S = I to 1e-8. Leaving out the q rᵀ/s correction
+// or the scaling by S fails it.
+TEST(PrincipalArc, NodeInverseJacobianInvertsTheJacobian) {
+    const vehicle::Vehicle v = default_bike();
+    int nodes = 0;
+    for (solver::PrincipalArc& arc : arcs_over_5_to_300_kmh(v)) {
+        const double roll_deg = arc.roll_rad() * 180.0 / std::numbers::pi;
+        const equilibrium::State scale = arc.unknowns(solver::ArcVector::Ones());
+        for (std::size_t i = 0; i < arc.size(); ++i) {
+            const equilibrium::Jacobian J = jacobian_at(v, arc, arc.node(i));
+            const equilibrium::Jacobian error = scale.cwiseInverse().asDiagonal() * arc.inverse_jacobian(i) * J *
+                                                    scale.asDiagonal() -
+                                                equilibrium::Jacobian::Identity();
+            EXPECT_LT(error.cwiseAbs().maxCoeff(), 1e-8) << roll_deg << " deg, node " << i;
             ++nodes;
         }
     }
@@ -480,7 +513,7 @@ TEST(PrincipalArc, SpeedInverseInvertsTheSpeedNewtonMatrix) {
             EXPECT_LT((gradient - n.speed_gradient).norm(), 1e-6 * gradient.norm()) << where;
 
             solver::ArcMatrix B;
-            B.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = n.jacobian;
+            B.topLeftCorner<equilibrium::kSize, equilibrium::kSize>() = jacobian_at(v, arc, n);
             B.topRightCorner<equilibrium::kSize, 1>() =
                 (equilibrium::residual(v, *c_up, n.x) - equilibrium::residual(v, *c, n.x)) / h_steer;
             B.bottomRows<1>() = n.speed_gradient.transpose() / speed_mps;

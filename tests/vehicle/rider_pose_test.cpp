@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "support/default_bike.hpp"
 #include "io/vehicle_loader.hpp"
@@ -143,6 +144,30 @@ TEST(RiderPose, PoseMovesTheRiderTowardsTheInside) {
         EXPECT_NE(posed.inertia_kgm2(1, 2), 0.0);
     }
     EXPECT_EQ(vehicle::posed_rider(r, 0.0).centre_m, r.body.centre_m);  // straight running: no pose
+}
+
+// A RollGeometry formed once serves every steer of its roll with the rider
+// posed to the side MODEL.md §11 gives there (s = sgn φ, at φ = 0 s = sgn δ,
+// none at φ = δ = 0): the rear-frame body of each configuration is the one
+// combined afresh from the posed rider. A side the roll does not have is
+// refused.
+TEST(RiderPose, RollGeometryPosesTheRiderToEachSteersSide) {
+    vehicle::Vehicle v = default_bike();
+    ASSERT_TRUE(v.rider.has_value());
+    v.rider->pose = {deg(20.0), 0.15};
+    for (const double roll : {deg(30.0), deg(-30.0), 0.0}) {
+        const vehicle::RollGeometry geometry(v, roll);
+        for (const double steer : {deg(2.0), deg(-2.0), 0.0}) {
+            const auto c = vehicle::configure(v, geometry, steer);
+            ASSERT_TRUE(c);
+            const double inside = vehicle::inside_sign(v, roll, steer);
+            EXPECT_EQ(c->rider_inside, inside);
+            const vehicle::RigidBody body = vehicle::rear_frame_body(v, inside);
+            EXPECT_EQ(c->rear_frame_centre_m, c->rear_point(body.centre_m)) << roll << " " << steer;
+            EXPECT_EQ(c->rear_frame_inertia_kgm2, c->rear_rotation * body.inertia_kgm2 * c->rear_rotation.transpose());
+        }
+    }
+    EXPECT_THROW(vehicle::RollGeometry(v, deg(30.0)).rear_body(-1.0), std::logic_error);
 }
 
 // Hanging off turns the bike tighter at the same bike roll and steer: the
