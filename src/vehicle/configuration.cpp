@@ -73,12 +73,13 @@ struct FixedParts {
     Eigen::Vector3d front_spin_axis;   // Rs(δ) ŷ
 };
 
-FixedParts fixed_parts(const Vehicle& v, double sin_roll, double cos_roll, double steer) {
+FixedParts fixed_parts(const Vehicle& v, double sin_roll, double cos_roll, const Eigen::Vector3d& steer_axis,
+                       double steer) {
     FixedParts f;
     f.sin_roll = sin_roll;
     f.cos_roll = cos_roll;
     f.pitch_axis = {0.0, f.cos_roll, f.sin_roll};
-    f.steer = rotation_about(nominal_steer_axis(v), steer);
+    f.steer = rotation_about(steer_axis, steer);
     const Eigen::Vector3d axis_point = nominal_steer_axis_point(v);
     f.rear_centre = {0.0, 0.0, -v.rear_wheel.tyre.geometry.outer_radius_m};
     const Eigen::Vector3d front_centre_nominal(v.wheelbase_m, 0.0, -v.front_wheel.tyre.geometry.outer_radius_m);
@@ -124,12 +125,13 @@ Pose pose_at(const Vehicle& v, const FixedParts& fixed, double pitch) {
     pose.rear_rotation = rear_rotation_at(fixed, pitch);
     pose.front_rotation = pose.rear_rotation * fixed.steer;
 
-    // First with T = 0, then T shifts the rear contact to the origin.
-    WheelPose rear = wheel_pose(pose.rear_rotation * fixed.rear_centre,
-                                pose.rear_rotation * kRight, v.rear_wheel.tyre.geometry);
-    pose.translation = -rear.contact_m;
-    pose.rear = wheel_pose(rear.centre_m + pose.translation, rear.spin_axis,
+    // First with T = 0, then T shifts the rear contact to the origin; a
+    // translation moves only the wheel's two points.
+    pose.rear = wheel_pose(pose.rear_rotation * fixed.rear_centre, pose.rear_rotation * kRight,
                            v.rear_wheel.tyre.geometry);
+    pose.translation = -pose.rear.contact_m;
+    pose.rear.centre_m += pose.translation;
+    pose.rear.contact_m.setZero();
     const Eigen::Vector3d front_centre = pose.translation + pose.rear_rotation * fixed.front_centre;
     pose.front = wheel_pose(front_centre, pose.rear_rotation * fixed.front_spin_axis, v.front_wheel.tyre.geometry);
     return pose;
@@ -190,7 +192,10 @@ std::size_t side_index(double inside) { return inside < 0.0 ? 0 : inside == 0.0 
 }  // namespace
 
 RollGeometry::RollGeometry(const Vehicle& v, double roll_rad)
-    : roll_rad_(roll_rad), sin_roll_(std::sin(roll_rad)), cos_roll_(std::cos(roll_rad)) {
+    : roll_rad_(roll_rad),
+      sin_roll_(std::sin(roll_rad)),
+      cos_roll_(std::cos(roll_rad)),
+      steer_axis_(nominal_steer_axis(v)) {
     // inside_sign reads δ only through its sign, and only at φ = 0.
     for (const double steer_sign : {1.0, -1.0, 0.0}) {
         const double inside = inside_sign(v, roll_rad, steer_sign);
@@ -206,7 +211,7 @@ const RigidBody& RollGeometry::rear_body(double inside) const {
 }
 
 std::optional<double> pitch_root(const Vehicle& v, double roll_rad, double steer_rad, double pitch_guess_rad) {
-    return pitch_root_of(v, fixed_parts(v, std::sin(roll_rad), std::cos(roll_rad), steer_rad), pitch_guess_rad);
+    return pitch_root_of(v, fixed_parts(v, std::sin(roll_rad), std::cos(roll_rad), nominal_steer_axis(v), steer_rad), pitch_guess_rad);
 }
 
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,
@@ -217,7 +222,7 @@ std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double
 std::optional<Configuration> configure(const Vehicle& v, const RollGeometry& roll, double steer_rad,
                                        double pitch_guess_rad) {
     const double roll_rad = roll.roll_rad();
-    const FixedParts fixed = fixed_parts(v, roll.sin_roll(), roll.cos_roll(), steer_rad);
+    const FixedParts fixed = fixed_parts(v, roll.sin_roll(), roll.cos_roll(), roll.steer_axis(), steer_rad);
     const std::optional<double> root = pitch_root_of(v, fixed, pitch_guess_rad);
     if (!root) return std::nullopt;
     const double pitch = *root;
@@ -234,7 +239,7 @@ std::optional<Configuration> configure(const Vehicle& v, const RollGeometry& rol
     c.front = pose.front;
     c.steer_axis_point_nominal_m = nominal_steer_axis_point(v);
     c.steer_axis_point_m = c.rear_point(c.steer_axis_point_nominal_m);
-    c.steer_axis = pose.rear_rotation * nominal_steer_axis(v);
+    c.steer_axis = pose.rear_rotation * roll.steer_axis();
     c.rider_inside = inside_sign(v, roll_rad, steer_rad);
     if (v.rider && c.rider_inside != 0.0) c.rider_pose = v.rider->pose;
     const RigidBody& rear_body = roll.rear_body(c.rider_inside);

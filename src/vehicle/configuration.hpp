@@ -63,8 +63,8 @@ struct Configuration {
 Eigen::Vector3d nominal_steer_axis_point(const Vehicle& v);
 Eigen::Vector3d nominal_steer_axis(const Vehicle& v);
 
-// What every configuration at one roll φ shares: φ's sine and cosine and
-// the rear-frame body with the rider posed to each side MODEL.md §11 allows
+// What every configuration at one roll φ shares: φ's sine and cosine, the
+// nominal steering axis, and the rear-frame body with the rider posed to each side MODEL.md §11 allows
 // at that roll (inside_sign: one side unless φ = 0). A principal arc forms
 // it once for all its configurations instead of at every one (the rider's
 // pose and the combined body are 0.6 k of a configuration's 4.5 k
@@ -75,12 +75,14 @@ public:
     double roll_rad() const { return roll_rad_; }
     double sin_roll() const { return sin_roll_; }
     double cos_roll() const { return cos_roll_; }
+    const Eigen::Vector3d& steer_axis() const { return steer_axis_; }  // nominal_steer_axis
     // The rear frame with the rider posed towards `inside`, one of the sides
     // inside_sign gives at this roll (std::logic_error otherwise).
     const RigidBody& rear_body(double inside) const;
 
 private:
     double roll_rad_, sin_roll_, cos_roll_;
+    Eigen::Vector3d steer_axis_;
     std::array<std::optional<RigidBody>, 3> rear_body_;  // s = −1, 0, +1 at s + 1
 };
 
