@@ -21,11 +21,14 @@ using equilibrium::State;
 
 constexpr int kSteer = kSize;  // δ's place in y
 
-// θ of the first crossing inside a segment is found by bisection of the
-// Hermite cubic to this many halvings: 2⁻²⁰ ≈ 1e-6 of a segment puts the
-// start ~1e-8 from the crossing, far inside the interpolant's own error; the
-// point is then solved at exactly δ, so θ's last digits change nothing.
-constexpr int kCrossingBisections = 20;
+// θ of the first crossing inside a segment: Newton's method on the Hermite
+// cubic's δ(θ) from the secant's θ, kept inside the bracket (a bisection
+// where a step would leave it), until a step is below this. It replaced 20
+// bisections (θ to 1e-6) whose unpredictable branches cost 2.5 % of a
+// roll × steer map's CPU time; the point is then solved at exactly δ, so
+// θ's last digits change nothing.
+constexpr double kCrossingTolerance = 1e-12;
+constexpr int kCrossingIterations = 30;
 // A segment that holds a fold is searched at this many θ for its first
 // sample past the requested δ before the bisection.
 constexpr int kFoldSamples = 32;
@@ -43,6 +46,13 @@ double rear_speed_mps(const vehicle::Configuration& c, const State& x, const equ
 std::array<double, 4> hermite_weights(double theta, double length) {
     const double t2 = theta * theta, t3 = t2 * theta;
     return {2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + theta) * length, -2.0 * t3 + 3.0 * t2, (t3 - t2) * length};
+}
+
+// Their derivatives in θ.
+std::array<double, 4> hermite_weight_slopes(double theta, double length) {
+    const double t2 = theta * theta;
+    return {6.0 * t2 - 6.0 * theta, (3.0 * t2 - 4.0 * theta + 1.0) * length, -6.0 * t2 + 6.0 * theta,
+            (3.0 * t2 - 2.0 * theta) * length};
 }
 
 }  // namespace
@@ -511,11 +521,25 @@ std::optional<std::pair<std::size_t, double>> PrincipalArc::first_crossing(doubl
             }
         }
         if (std::isnan(hi)) continue;
-        for (int k = 0; k < kCrossingBisections; ++k) {
-            const double mid = 0.5 * (lo + hi);
-            (u(i, mid) > target ? lo : hi) = mid;
+        // Newton on u(θ) = target inside [lo, hi], from the secant.
+        const ArcNode& a = node(i);
+        const ArcNode& b = node(i + 1);
+        const double u_lo = u(i, lo), u_hi = u(i, hi);
+        double theta = u_lo > u_hi ? lo + (hi - lo) * (u_lo - target) / (u_lo - u_hi) : 0.5 * (lo + hi);
+        for (int k = 0; k < kCrossingIterations; ++k) {
+            const double g = u(i, theta) - target;
+            if (g == 0.0) break;
+            (g > 0.0 ? lo : hi) = theta;
+            const std::array<double, 4> w = hermite_weight_slopes(theta, length);
+            const double slope = sense_steer(w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] +
+                                             w[3] * b.tangent[kSteer]);
+            double next = theta - g / slope;
+            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+            const bool done = std::abs(next - theta) <= kCrossingTolerance;
+            theta = next;
+            if (done) break;
         }
-        return std::pair{i, hi};
+        return std::pair{i, theta};
     }
     return std::nullopt;
 }
