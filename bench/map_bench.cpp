@@ -11,7 +11,12 @@
 //  - BM_RollSpeedMap: a 200 × 200 roll × speed map (roll 5–55°,
 //    20–250 km/h, the range of track data);
 //  - BM_Trims: trims/s in-process over 40km/h@30m, 60km/h@40m, 30km/h@120m;
-//    BM_UnreachableTrim: the time of 75km/h@30m (no trim: tyre saturation).
+//    BM_UnreachableTrim: the time of 75km/h@30m (no trim: tyre saturation);
+//  - BM_MachineClock: the machine's state while the figures above were
+//    taken, for reading them: a dependent chain of x ← 1/(x + 1), no memory,
+//    in CPU seconds per step. On the VM of docs/map.md the core's speed
+//    changed by 1.4× within one day, and the maps' CPU figures with it:
+//    CPU time does not remove that, this counter shows it.
 //
 // Map counters (the map runs its own threads, so the timings are taken here):
 //   solved_per_s           solved points per second of wall-clock time
@@ -174,6 +179,19 @@ void BM_UnreachableTrim(benchmark::State& state) {
     state.counters["no_trim"] = no_trim / n;
 }
 
+void BM_MachineClock(benchmark::State& state) {
+    constexpr int kSteps = 1 << 20;
+    double x = 1.0;
+    for (auto _ : state) {
+        // Latency-bound: each step waits for the one before (x tends to
+        // 1/golden ratio, never subnormal).
+        for (int i = 0; i < kSteps; ++i) x = 1.0 / (x + 1.0);
+        benchmark::DoNotOptimize(x);
+    }
+    state.counters["cpu_s_per_step"] =
+        benchmark::Counter(kSteps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // One map takes seconds, so a few whole maps per case are enough.
 constexpr int kMapsPerCase = 3;
 
@@ -199,6 +217,7 @@ BENCHMARK(BM_RollSpeedMap)
 
 BENCHMARK(BM_Trims)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UnreachableTrim)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MachineClock)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
