@@ -533,11 +533,13 @@ std::optional<std::pair<std::size_t, double>> PrincipalArc::first_crossing(doubl
             const std::array<double, 4> w = hermite_weight_slopes(theta, length);
             const double slope = sense_steer(w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] +
                                              w[3] * b.tangent[kSteer]);
-            double next = theta - g / slope;
-            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-            const bool done = std::abs(next - theta) <= kCrossingTolerance;
-            theta = next;
-            if (done) break;
+            const double step = g / slope;
+            // A Newton step this short ends it (θ may then sit on the bracket's end).
+            if (std::abs(step) <= kCrossingTolerance) {
+                theta = std::clamp(theta - step, lo, hi);
+                break;
+            }
+            theta = theta - step > lo && theta - step < hi ? theta - step : 0.5 * (lo + hi);
         }
         return std::pair{i, theta};
     }

@@ -431,6 +431,38 @@ TEST(PrincipalArc, NodesKeepTheInverseOfTheirCorrectorMatrix) {
     EXPECT_GT(nodes, 30);
 }
 
+// The first crossing of a steer is a θ where the arc's Hermite δ(θ) meets
+// it to round-off, on the first segment whose nodes bracket it: at 20
+// steers inside every segment of the arcs at 10°, 35° and 55°, 5–300 km/h,
+// |δ(θ) − δ| ≤ 1e-15 rad. Newton's step with the wrong sign falls back to
+// bisection and meets it only to ~1e-10 rad; a crossing on a later segment
+// fails the index.
+TEST(PrincipalArc, FirstCrossingMeetsTheSteer) {
+    const vehicle::Vehicle v = default_bike();
+    int crossings = 0;
+    for (const solver::PrincipalArc& arc : arcs_over_5_to_300_kmh(v)) {
+        const double sense = arc.roll_rad() > 0.0 ? 1.0 : -1.0;
+        for (std::size_t i = 0; i + 1 < arc.size(); ++i) {
+            const double a = arc.node(i).steer_rad, b = arc.node(i + 1).steer_rad;
+            if (!(sense * b < sense * a)) continue;  // the fold's segment, if any, is sampled instead
+            // The first segment to reach δ along the arc (δ falls, in the roll's sense).
+            for (int k = 1; k < 20; ++k) {
+                const double steer = a + (b - a) * k / 20.0;
+                std::size_t first = 0;
+                while (sense * arc.node(first + 1).steer_rad > sense * steer) ++first;
+                const auto crossing = arc.first_crossing(steer);
+                ASSERT_TRUE(crossing);
+                EXPECT_EQ(crossing->first, first);
+                const double length = (arc.node(first + 1).y - arc.node(first).y).norm();
+                EXPECT_LE(std::abs(arc.steer_between(crossing->first, crossing->second, length) - steer), 1e-15)
+                    << arc.roll_rad() << " rad, segment " << i << ", k " << k;
+                ++crossings;
+            }
+        }
+    }
+    EXPECT_GT(crossings, 500);
+}
+
 // A node's (∂r/∂x)⁻¹ comes from its corrector inverse A⁻¹ by block
 // inversion (A's leading block is ∂r/∂x·S): against ∂r/∂x linearised afresh
 // at every node of the arcs at 10°, 35° and 55°, 5–300 km/h, in the scaled
