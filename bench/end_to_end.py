@@ -18,9 +18,14 @@ Reports, in one run, each against the target or floor of issue 12:
   - 800 x 800 map on 1 and 2 threads: peak memory and CSV size
   - trims per CPU-second from the CLI (`sweep`, three targets), and the
     unreachable target 75 km/h at 30 m
+and, before and after them, the machine's clock: steadyturn_bench's
+BM_MachineClock (beside the binary), CPU seconds a step of a latency-bound
+chain of divisions. The core's speed moves (1.4x within one day here), and
+CPU figures move with it: compare runs only at the same clock.
 """
 
 import argparse
+import json
 import os
 import statistics
 import subprocess
@@ -100,6 +105,21 @@ def map_rate(binary, name, grid, out, repeat):
     return runs, best / points, rate
 
 
+def machine_clock(binary):
+    """BM_MachineClock's CPU ns a step, from the steadyturn_bench beside `binary` (None without it)."""
+    bench = os.path.join(os.path.dirname(os.path.abspath(binary)), "steadyturn_bench")
+    if not os.access(bench, os.X_OK):
+        return None
+    out = subprocess.run([bench, "--benchmark_filter=BM_MachineClock", "--benchmark_format=json"],
+                         capture_output=True, text=True, check=True).stdout
+    return json.loads(out)["benchmarks"][0]["cpu_s_per_step"] * 1e9
+
+
+def print_clock(when, binary):
+    ns = machine_clock(binary)
+    print(f"machine clock {when}: " + ("no steadyturn_bench beside the binary" if ns is None else f"{ns:.2f} ns a step"))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default="build/steadyturn")
@@ -107,6 +127,7 @@ def main():
     parser.add_argument("--skip-800", action="store_true", help="leave out the 800 x 800 maps (0.45 GB CSV each)")
     options = parser.parse_args()
     binary = options.binary
+    print_clock("before", binary)
 
     with tempfile.TemporaryDirectory(prefix="steadyturn-bench-") as tmp:
         out = os.path.join(tmp, "map.csv")
@@ -165,6 +186,7 @@ def main():
                       f"CSV {os.path.getsize(out) / 1e6:.0f} MB, peak RSS {r.peak_kb / 1e3:.1f} MB "
                       f"(target <= {TARGET_PEAK_MB} MB: {verdict(r.peak_kb / 1e3, TARGET_PEAK_MB, False)}), "
                       f"CPU {r.cpu_s:.2f} s, {solved / r.cpu_s / 1e3:.1f} k solved per CPU-second")
+    print_clock("after", binary)
 
 
 if __name__ == "__main__":
