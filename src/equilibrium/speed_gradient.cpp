@@ -18,6 +18,14 @@ std::optional<double> rear_speed(const vehicle::Configuration& c, const State& x
     return rear_contact_speed(c, x[kOmegaSquared], centre);
 }
 
+std::optional<double> rear_speed(const vehicle::Configuration& c, const State& x, const Dynamics<double>& d) {
+    if (!d.has_turn_centre) return std::nullopt;
+    TurnCentre<double> centre;
+    centre.exists = true;
+    centre.centre_m = d.turn_centre_m;
+    return rear_contact_speed(c, x[kOmegaSquared], centre);
+}
+
 std::optional<SpeedGradient> speed_gradient(const vehicle::Configuration& c, const vehicle::Configuration& shifted,
                                             double steer_difference_rad, const State& x) {
     const SpeedDual omega_squared(x[kOmegaSquared], 3, 0);

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <optional>
 
+#include "equilibrium/dynamics.hpp"
 #include "equilibrium/unknowns.hpp"
 #include "vehicle/configuration.hpp"
 
@@ -22,6 +23,9 @@ struct SpeedGradient {
 
 // V at state x and δ = c.steer_rad, empty where there is no turn centre.
 std::optional<double> rear_speed(const vehicle::Configuration& c, const State& x);
+// The same from `d`, the dynamics at (c, x) (equilibrium/dynamics.hpp),
+// which hold that turn centre already: bit for bit the same V.
+std::optional<double> rear_speed(const vehicle::Configuration& c, const State& x, const Dynamics<double>& d);
 
 // `shifted`: the configuration at δ + steer_difference_rad, same roll.
 std::optional<SpeedGradient> speed_gradient(const vehicle::Configuration& c, const vehicle::Configuration& shifted,

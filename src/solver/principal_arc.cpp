@@ -33,14 +33,6 @@ constexpr int kCrossingIterations = 30;
 // sample past the requested δ before the bisection.
 constexpr int kFoldSamples = 32;
 
-// Rear contact speed V = |Ω| R of a root (MODEL.md §4).
-double rear_speed_mps(const vehicle::Configuration& c, const State& x, const equilibrium::Dynamics<double>& d) {
-    equilibrium::TurnCentre<double> centre;
-    centre.exists = true;
-    centre.centre_m = d.turn_centre_m;
-    return equilibrium::rear_contact_speed(c, x[equilibrium::kOmegaSquared], centre);
-}
-
 // The cubic Hermite basis on a segment of the given length at θ: the weights
 // of y_a, t_a, y_b, t_b.
 std::array<double, 4> hermite_weights(double theta, double length) {
@@ -128,7 +120,7 @@ bool PrincipalArc::seed() {
         n.x = x;
         n.steer_rad = steer;
         n.pitch_rad = c->pitch_rad;
-        n.speed_mps = rear_speed_mps(*c, x, d);
+        n.speed_mps = equilibrium::rear_speed(*c, x, d).value_or(kNaN);
         n.y.head<kSize>() = x.cwiseQuotient(scale_);
         n.y[kSteer] = steer;
         // In arc order δ falls in the roll's sense.
@@ -390,7 +382,7 @@ bool PrincipalArc::step(int direction, int& evaluations) {
         n.steer_rad = y[kSteer];
         n.pitch_rad = c->pitch_rad;
         const equilibrium::Dynamics<double> d = equilibrium::evaluate_dynamics(v_, *c, n.x, false);
-        n.speed_mps = rear_speed_mps(*c, n.x, d);
+        n.speed_mps = equilibrium::rear_speed(*c, n.x, d).value_or(kNaN);
         n.reason = classify(v_, *c, n.x, d);
         if (!finish_node(n, from.tangent, evaluations)) {
             if (!shorter()) return give_up();

@@ -36,8 +36,8 @@ SpeedNewtonResult solve_speed_newton(const vehicle::Vehicle& v, const vehicle::R
         if (!c) return;
         pitch = c->pitch_rad;
         if (J == nullptr) {
-            const std::optional<double> speed = rear_speed(*c, x);
             F.head<kSize>() = evaluate_recorded(v, *c, x, TyreLaws::vehicle, last);
+            const std::optional<double> speed = rear_speed(*c, x, last.dynamics);
             F[kSteer] = (speed ? *speed : kNaN) / speed_mps - 1.0;
             return;
         }
