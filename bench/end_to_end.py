@@ -106,18 +106,22 @@ def map_rate(binary, name, grid, out, repeat):
 
 
 def machine_clock(binary):
-    """BM_MachineClock's CPU ns a step, from the steadyturn_bench beside `binary` (None without it)."""
+    """BM_MachineClock's CPU ns a step, from the steadyturn_bench beside `binary` (None without it or it)."""
     bench = os.path.join(os.path.dirname(os.path.abspath(binary)), "steadyturn_bench")
     if not os.access(bench, os.X_OK):
         return None
-    out = subprocess.run([bench, "--benchmark_filter=BM_MachineClock", "--benchmark_format=json"],
-                         capture_output=True, text=True, check=True).stdout
-    return json.loads(out)["benchmarks"][0]["cpu_s_per_step"] * 1e9
+    run = subprocess.run([bench, "--benchmark_filter=BM_MachineClock", "--benchmark_format=json"],
+                         capture_output=True, text=True)
+    try:
+        benchmarks = json.loads(run.stdout).get("benchmarks", []) if run.returncode == 0 else []
+    except json.JSONDecodeError:  # a bench older than BM_MachineClock prints no JSON
+        benchmarks = []
+    return benchmarks[0]["cpu_s_per_step"] * 1e9 if benchmarks else None
 
 
 def print_clock(when, binary):
     ns = machine_clock(binary)
-    print(f"machine clock {when}: " + ("no steadyturn_bench beside the binary" if ns is None else f"{ns:.2f} ns a step"))
+    print(f"machine clock {when}: " + ("no steadyturn_bench with BM_MachineClock beside the binary" if ns is None else f"{ns:.2f} ns a step"))
 
 
 def main():
