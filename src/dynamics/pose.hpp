@@ -8,8 +8,10 @@
 // The frame is the yaw-free frame of the rear wheel (MODEL.md §12: ψ is
 // cyclic): x along the rear heading c_r, z down, origin at the rear contact.
 
+#include <cmath>
 #include <optional>
 
+#include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "dynamics/scalar.hpp"
@@ -166,6 +168,46 @@ Pose<T> pose_at_pitch(const vehicle::Vehicle& v, const vehicle::RigidBody& rear_
         p.rear_rotation * rear_frame.inertia_kgm2.template cast<T>() * p.rear_rotation.transpose();
     p.front_frame_inertia =
         p.front_rotation * v.front_frame.inertia_kgm2.template cast<T>() * p.front_rotation.transpose();
+    return p;
+}
+
+// §3's configuration c as the dynamics' pose in double (MODEL.md §12: the
+// dynamic code may share §3's configuration): the same frame (rear contact
+// at the origin, x along the rear heading), and c's rear-frame body is the
+// rider posed to c.rider_inside, as the dynamics' make_model forms it. To
+// round-off the pose pose_at<double> forms at c's pitch.
+inline Pose<double> pose_of(const vehicle::Vehicle& v, const vehicle::Configuration& c) {
+    auto wheel_of = [](const vehicle::WheelPose& w, const tyre::TyreGeometry& shape) {
+        WheelGeometry<double> out;
+        out.outer_radius_m = shape.outer_radius_m;
+        out.crown_radius_m = shape.crown_radius_m;
+        out.centre = w.centre_m;
+        out.axis = w.spin_axis;
+        const Eigen::Vector3d in_plane = Eigen::Vector3d::UnitZ() - w.spin_axis.z() * w.spin_axis;
+        out.down = in_plane / in_plane.norm();
+        out.contact = w.contact_m;
+        out.heading = w.heading;
+        out.lateral = w.lateral;
+        out.camber = w.camber_rad;
+        out.rolling_radius = w.rolling_radius_m;
+        return out;
+    };
+    Pose<double> p;
+    p.roll = c.roll_rad;
+    p.steer = c.steer_rad;
+    p.pitch = c.pitch_rad;
+    p.rear_rotation = c.rear_rotation;
+    p.front_rotation = c.front_rotation;
+    p.pitch_axis = {0.0, std::cos(c.roll_rad), std::sin(c.roll_rad)};  // Rx(φ) ŷ
+    p.steer_axis = c.steer_axis;
+    p.steer_point = c.steer_axis_point_m;
+    p.rear_frame_centre = c.rear_frame_centre_m;
+    p.front_frame_centre = c.front_frame_centre_m;
+    p.centre_of_pressure = c.centre_of_pressure_m;
+    p.rear_frame_inertia = c.rear_frame_inertia_kgm2;
+    p.front_frame_inertia = c.front_frame_inertia_kgm2;
+    p.rear = wheel_of(c.rear, v.rear_wheel.tyre.geometry);
+    p.front = wheel_of(c.front, v.front_wheel.tyre.geometry);
     return p;
 }
 

@@ -114,21 +114,28 @@ void CheckChord::keep(const UnknownsLU& lu, const solver::PointResult& p) {
     ++fresh_jacobians_;
 }
 
-double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p, CheckChord* chord) {
+double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p, CheckChord* chord,
+                                  const vehicle::Configuration* configuration) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     const RelativeEquilibrium eq = equilibrium_of(
         make_model_unchecked(v, Control::free, p.steer_torque_Nm, p.drive_torque_Nm, p.steer_rad, p.rider_inside), p);
     // The turn's own loads start the load solve: it then needs one step.
     const LoadGuess guess{{p.rear.load_N, p.front.load_N},
                           {p.rear.longitudinal_force_N, p.front.longitudinal_force_N},
                           {p.rear.lateral_force_N, p.front.lateral_force_N}};
-    if (chord == nullptr) return equilibrium_check(eq.model, eq.state, &guess);
+    std::optional<vehicle::Configuration> formed;
+    if (configuration == nullptr) {
+        formed = vehicle::configure(v, p.roll_rad, p.steer_rad, p.pitch_rad);
+        if (!formed) return kNaN;
+        configuration = &*formed;
+    }
     LoadSolve solve;
-    if (!solve_kinematics(eq.model, eq.state, solve)) return std::numeric_limits<double>::quiet_NaN();
-    if (!chord->covers(p) || !solve_loads_on_chord(eq.model, guess, chord->lu(), solve)) {
-        if (!solve_loads_from_kinematics(eq.model, &guess, false, solve)) {
-            return std::numeric_limits<double>::quiet_NaN();
-        }
-        chord->keep(solve.lu, p);
+    solve.kinematics.pose = pose_of(v, *configuration);
+    solve.kinematics.partials = partial_velocities(solve.kinematics.pose);
+    kinematics_from_pose(eq.model, DynState<double>(eq.state), solve.kinematics);
+    if (chord == nullptr || !chord->covers(p) || !solve_loads_on_chord(eq.model, guess, chord->lu(), solve)) {
+        if (!solve_loads_from_kinematics(eq.model, &guess, false, solve)) return kNaN;
+        if (chord != nullptr) chord->keep(solve.lu, p);
     }
     return check_norm(eq.model, state_rate_of(eq.model, solve));
 }

@@ -71,8 +71,12 @@ private:
 // The check of a solved point in free control, the one `point` and `map`
 // report with the §9 checks. A Magic Formula tyre without relaxation
 // coefficients is checked without lag (at an equilibrium σ does not enter).
-// `chord` (optional, in and out): a map row's CheckChord.
+// `chord` (optional, in and out): a map row's CheckChord. The pose is §3's
+// configuration of the turn (MODEL.md §12 lets the dynamics share it):
+// `configuration` when the caller has it (the one p was solved in), else
+// formed from p's roll, steer and pitch, which gives the same one bit for
+// bit (its pitch search stops at once at p's pitch root).
 double relative_equilibrium_check(const vehicle::Vehicle& v, const solver::PointResult& p,
-                                  CheckChord* chord = nullptr);
+                                  CheckChord* chord = nullptr, const vehicle::Configuration* configuration = nullptr);
 
 }  // namespace steadyturn::dynamics

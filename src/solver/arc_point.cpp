@@ -32,9 +32,11 @@ Outcome end_outcome(const ArcEnd& end) {
 }
 
 // The exact solve at δ from `start`, in the configuration the arc forms
-// with its roll geometry and the pitch guess of the segment's nodes at θ.
+// with its roll geometry and the pitch guess of the segment's nodes at θ;
+// that configuration out (optional) when the point is solved.
 PointResult solve_from(const vehicle::Vehicle& v, const PrincipalArc& arc, std::size_t segment, double theta,
-                       double steer_rad, const PointOptions& options, const State& start, Jacobian& inverse) {
+                       double steer_rad, const PointOptions& options, const State& start, Jacobian& inverse,
+                       SolvedConfiguration* configuration = nullptr) {
     const double t = std::clamp(theta, 0.0, 1.0);
     const double pitch_guess_rad = segment + 1 < arc.size()
                                        ? (1.0 - t) * arc.node(segment).pitch_rad + t * arc.node(segment + 1).pitch_rad
@@ -42,16 +44,19 @@ PointResult solve_from(const vehicle::Vehicle& v, const PrincipalArc& arc, std::
     const std::optional<vehicle::Configuration> c = arc.configuration(steer_rad, pitch_guess_rad);
     // No pitch root: solve_point says so.
     if (!c) return solve_point(v, arc.roll_rad(), steer_rad, options, &start, &inverse);
-    return solve_point_in(v, *c, options, start, &inverse);
+    PointResult p = solve_point_in(v, *c, options, start, &inverse);
+    if (configuration != nullptr && p.status == PointStatus::solved) *configuration = c;
+    return p;
 }
 
 // The exact solve at δ from the arc's interpolant at (segment, θ);
 // `inverse` in (NaN: the arc's there) and out.
 PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t segment, double theta,
-                     double steer_rad, const PointOptions& options, Jacobian& inverse) {
+                     double steer_rad, const PointOptions& options, Jacobian& inverse,
+                     SolvedConfiguration* configuration = nullptr) {
     const State start = arc.unknowns(arc.between(segment, theta));
     if (!inverse.allFinite()) inverse = arc.inverse_jacobian_between(segment, theta);
-    return solve_from(v, arc, segment, theta, steer_rad, options, start, inverse);
+    return solve_from(v, arc, segment, theta, steer_rad, options, start, inverse, configuration);
 }
 
 // The speed point by Newton on (x, δ) (solver/speed_newton.hpp) inside the
@@ -65,7 +70,8 @@ PointResult solve_at(const vehicle::Vehicle& v, PrincipalArc& arc, std::size_t s
 // solve at δ's.
 std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, PrincipalArc& arc,
                                                    std::size_t segment, double speed_mps, const PointOptions& options,
-                                                   Jacobian& inverse, const ArcVector* predicted, int& evaluations) {
+                                                   Jacobian& inverse, const ArcVector* predicted, int& evaluations,
+                                                   SolvedConfiguration* configuration) {
     const ArcNode& a = arc.node(segment);
     const ArcNode& b = arc.node(segment + 1);
     const double theta = (speed_mps - a.speed_mps) / (b.speed_mps - a.speed_mps);
@@ -100,13 +106,16 @@ std::optional<PointResult> speed_newton_on_segment(const vehicle::Vehicle& v, Pr
         return std::nullopt;
     }
     inverse = tried;
+    if (configuration != nullptr) *configuration = s.configuration;
     return p;
 }
 
 }  // namespace
 
 PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double steer_rad,
-                               const PointOptions& options, Jacobian* inverse_jacobian, const State* predicted) {
+                               const PointOptions& options, Jacobian* inverse_jacobian, const State* predicted,
+                               SolvedConfiguration* configuration) {
+    if (configuration != nullptr) configuration->reset();
     int evaluations = arc.cover_steer(steer_rad);
     if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);  // until solved
     const auto crossing = arc.first_crossing(steer_rad);
@@ -122,22 +131,26 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
     if (predicted != nullptr && predicted->allFinite()) {
         const State on_arc = arc.unknowns(arc.between(crossing->first, crossing->second));
         Jacobian tried = inverse;
-        PointResult p = solve_from(v, arc, crossing->first, crossing->second, steer_rad, options, *predicted, tried);
+        PointResult p = solve_from(v, arc, crossing->first, crossing->second, steer_rad, options, *predicted, tried,
+                                   configuration);
         evaluations += p.residual_evaluations;
         if (p.status == PointStatus::solved && arc.distance(p.solution, on_arc) < options.arc.predictor_trust) {
             if (inverse_jacobian != nullptr) *inverse_jacobian = tried;
             p.residual_evaluations = evaluations;
             return p;
         }
+        if (configuration != nullptr) configuration->reset();
     }
-    PointResult p = solve_at(v, arc, crossing->first, crossing->second, steer_rad, options, inverse);
+    PointResult p = solve_at(v, arc, crossing->first, crossing->second, steer_rad, options, inverse, configuration);
     if (inverse_jacobian != nullptr) *inverse_jacobian = inverse;
     p.residual_evaluations += evaluations;
     return p;
 }
 
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
-                               const PointOptions& options, Jacobian* inverse_jacobian, const ArcVector* predicted) {
+                               const PointOptions& options, Jacobian* inverse_jacobian, const ArcVector* predicted,
+                               SolvedConfiguration* configuration) {
+    if (configuration != nullptr) configuration->reset();
     int evaluations = arc.cover_speed(speed_mps);
     if (inverse_jacobian != nullptr) inverse_jacobian->setConstant(kNaN);  // until solved
     auto unsolved = [&](Outcome why) {
@@ -182,7 +195,8 @@ PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
     }
     if (options.speed_newton) {
         if (const std::optional<PointResult> p =
-                speed_newton_on_segment(v, arc, segment, speed_mps, options, inverse, predicted, evaluations)) {
+                speed_newton_on_segment(v, arc, segment, speed_mps, options, inverse, predicted, evaluations,
+                                        configuration)) {
             return finish(*p);
         }
     }

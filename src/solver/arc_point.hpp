@@ -30,9 +30,15 @@ namespace steadyturn::solver {
 // row's polynomial through its last points); its root is kept only if it
 // lies within ArcOptions::predictor_trust of the interpolant (scaled), i.e.
 // it is the arc's crossing, else the point is solved from the interpolant.
+//
+// `configuration` (optional, out): the configuration the point was solved
+// in, where the solve had one to hand (empty otherwise), for its
+// relative-equilibrium check (MODEL.md §12 shares §3's configuration).
+using SolvedConfiguration = std::optional<vehicle::Configuration>;
 PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double steer_rad,
                                const PointOptions& options, equilibrium::Jacobian* inverse_jacobian = nullptr,
-                               const equilibrium::State* predicted = nullptr);
+                               const equilibrium::State* predicted = nullptr,
+                               SolvedConfiguration* configuration = nullptr);
 
 // A speed point is first solved by Newton on (x, δ) with the speed equation
 // (solver/speed_newton.hpp) from `predicted` (optional: (x, δ) of a map
@@ -43,6 +49,6 @@ PointResult solve_steer_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, dou
 // V*) and solved there, else the regula falsi decides.
 PointResult solve_speed_on_arc(const vehicle::Vehicle& v, PrincipalArc& arc, double speed_mps,
                                const PointOptions& options, equilibrium::Jacobian* inverse_jacobian = nullptr,
-                               const ArcVector* predicted = nullptr);
+                               const ArcVector* predicted = nullptr, SolvedConfiguration* configuration = nullptr);
 
 }  // namespace steadyturn::solver

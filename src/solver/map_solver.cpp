@@ -63,9 +63,12 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
     PointOptions point_options = options.point;
     point_options.relative_equilibrium_check = false;
     dynamics::CheckChord check_chord;
+    // The configuration each point was solved in, for its check.
+    SolvedConfiguration configuration;
     const auto checked = [&](PointResult p) {
         if (options.point.relative_equilibrium_check && p.status == PointStatus::solved) {
-            p.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, p, &check_chord);
+            p.check_relative_equilibrium =
+                dynamics::relative_equilibrium_check(v, p, &check_chord, configuration ? &*configuration : nullptr);
         }
         return p;
     };
@@ -90,13 +93,13 @@ void solve_row(const vehicle::Vehicle& v, const MapGrid& grid, std::size_t i, co
             const bool has_prediction =
                 predict(log_speed, j, row, options.speed_extrapolation_points, predicted_turn, turn);
             row[j] = checked(solve_speed_on_arc(v, arc, grid.speed_mps[j], point_options, nullptr,
-                                                has_prediction ? &predicted_turn : nullptr));
+                                                has_prediction ? &predicted_turn : nullptr, &configuration));
             continue;
         }
         const bool has_prediction =
             predict(grid.steer_rad, j, row, options.extrapolation_points, predicted, solution);
         row[j] = checked(solve_steer_on_arc(v, arc, grid.steer_rad[j], point_options, nullptr,
-                                            has_prediction ? &predicted : nullptr));
+                                            has_prediction ? &predicted : nullptr, &configuration));
     }
     if (grid.columns() > 0) row[0].residual_evaluations += arc.seed_evaluations();
 }

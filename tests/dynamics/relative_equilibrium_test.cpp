@@ -6,11 +6,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <cstdio>
 #include <vector>
 
+#include "dynamics/pose.hpp"
 #include "dynamics/relative_equilibrium.hpp"
+#include "solver/arc_point.hpp"
+#include "vehicle/rider_pose.hpp"
 #include "io/vehicle_loader.hpp"
 #include "solver/map_solver.hpp"
 #include "support/default_bike.hpp"
@@ -50,6 +57,77 @@ TEST(RelativeEquilibrium, EverySolvedPointOfTheDefaultMap) {
 
 TEST(RelativeEquilibrium, EverySolvedPointOfTheBenchmarkMap) {
     expect_every_solved_point_holds(test::benchmark_bicycle(), "benchmark bicycle");
+}
+
+// The check's pose is §3's configuration (MODEL.md §12 lets the dynamics
+// share it): dynamics::pose_of(configuration) is the pose the dynamics' own
+// route pose_at forms at that pitch, to 1e-15 in every field, at rolls
+// −50…45° (φ = 0 included, both rider sides) and steers −3…6° with a posed
+// rider; and the check given the configuration a map point was solved in
+// is, bit for bit, the check that forms it from the point's roll, steer and
+// pitch (as `point` and `trim` do).
+TEST(RelativeEquilibrium, PoseIsTheConfigurationsToRoundOff) {
+    vehicle::Vehicle v = test::default_bike();
+    ASSERT_TRUE(v.rider.has_value());
+    v.rider->pose = {test::deg(20.0), 0.15};
+    int poses = 0;
+    for (const double roll_deg : {-50.0, -20.0, 0.0, 10.0, 45.0}) {
+        for (const double steer_deg : {-3.0, 0.0, 1.0, 6.0}) {
+            const auto c = vehicle::configure(v, test::deg(roll_deg), test::deg(steer_deg));
+            ASSERT_TRUE(c);
+            const auto own = dynamics::pose_at<double>(v, vehicle::rear_frame_body(v, c->rider_inside), c->roll_rad,
+                                                       c->steer_rad, c->pitch_rad);
+            ASSERT_TRUE(own);
+            const dynamics::Pose<double> shared = dynamics::pose_of(v, *c);
+            double worst = std::abs(own->pitch - shared.pitch);
+            auto apart = [&](const auto& a, const auto& b) { worst = std::max(worst, (a - b).cwiseAbs().maxCoeff()); };
+            apart(own->rear_rotation, shared.rear_rotation);
+            apart(own->front_rotation, shared.front_rotation);
+            apart(own->pitch_axis, shared.pitch_axis);
+            apart(own->steer_axis, shared.steer_axis);
+            apart(own->steer_point, shared.steer_point);
+            apart(own->rear_frame_centre, shared.rear_frame_centre);
+            apart(own->front_frame_centre, shared.front_frame_centre);
+            apart(own->centre_of_pressure, shared.centre_of_pressure);
+            apart(own->rear_frame_inertia, shared.rear_frame_inertia);
+            apart(own->front_frame_inertia, shared.front_frame_inertia);
+            for (const auto& [a, b] : {std::pair{&own->rear, &shared.rear}, std::pair{&own->front, &shared.front}}) {
+                apart(a->centre, b->centre);
+                apart(a->axis, b->axis);
+                apart(a->down, b->down);
+                apart(a->contact, b->contact);
+                apart(a->heading, b->heading);
+                apart(a->lateral, b->lateral);
+                worst = std::max({worst, std::abs(a->camber - b->camber), std::abs(a->rolling_radius - b->rolling_radius)});
+            }
+            EXPECT_LT(worst, 1e-15) << roll_deg << " deg, steer " << steer_deg;
+            ++poses;
+        }
+    }
+    EXPECT_EQ(poses, 20);
+}
+
+TEST(RelativeEquilibrium, CheckWithTheSolvedConfigurationIsTheCheckWithout) {
+    const vehicle::Vehicle v = test::default_bike();
+    int points = 0;
+    for (const double roll_deg : {10.0, 30.0, 50.0}) {
+        PrincipalArc arc(v, test::deg(roll_deg));
+        for (int j = 0; j <= 20; ++j) {
+            SolvedConfiguration configuration;
+            PointOptions options;
+            options.relative_equilibrium_check = false;
+            const PointResult p =
+                solve_steer_on_arc(v, arc, test::deg(1.0 + 0.25 * j), options, nullptr, nullptr, &configuration);
+            if (p.status != PointStatus::solved) continue;
+            ASSERT_TRUE(configuration) << roll_deg << " " << j;
+            const double given = dynamics::relative_equilibrium_check(v, p, nullptr, &*configuration);
+            const double formed = dynamics::relative_equilibrium_check(v, p);
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(given), std::bit_cast<std::uint64_t>(formed)) << roll_deg << " " << j;
+            EXPECT_LT(given, 1e-9);
+            ++points;
+        }
+    }
+    EXPECT_GT(points, 50);
 }
 
 // The map rows' check (dynamics::CheckChord): the load Jacobian of one
