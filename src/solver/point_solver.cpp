@@ -208,11 +208,15 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
         return out;
     };
     if (roll_rad == 0.0 && steer_rad == 0.0) return no_turn(NoTurnReason::straight_running);
-    // The configuration: the caller's (solve_point_in), else formed here.
-    const std::optional<vehicle::Configuration> c =
-        configuration != nullptr ? std::optional(*configuration) : vehicle::configure(v, roll_rad, steer_rad);
-    if (!c) return no_turn(NoTurnReason::no_pitch_root);
-    fill_geometry(*c, out);
+    // The configuration: the caller's (solve_point_in, used in place), else formed here.
+    std::optional<vehicle::Configuration> formed;
+    if (configuration == nullptr) {
+        formed = vehicle::configure(v, roll_rad, steer_rad);
+        if (!formed) return no_turn(NoTurnReason::no_pitch_root);
+        configuration = &*formed;
+    }
+    const vehicle::Configuration& c = *configuration;
+    fill_geometry(c, out);
 
     // Starting point: a neighbour's solution (or the principal arc's
     // interpolant), else the rigid-tyre solve, which is exact for rigid
@@ -222,13 +226,13 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     if (warm) {
         x = *warm_start;
     } else {
-        rigid = rigid_solve(v, *c, options.newton, out.residual_evaluations);
+        rigid = rigid_solve(v, c, options.newton, out.residual_evaluations);
         if (!rigid) return no_turn(NoTurnReason::no_turn_centre);
         x = *rigid;
     }
 
     LastEvaluation last;
-    const MethodSummary s = run_method(v, *c, x, options, inverse, last, evaluated);
+    const MethodSummary s = run_method(v, c, x, options, inverse, last, evaluated);
     out.iterations = s.iterations;
     out.residual_evaluations += s.residual_evaluations;
     out.residual_norm = s.residual_norm;
@@ -236,9 +240,9 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
         // Why no equilibrium was found: a tyre is asked for more lateral
         // force than it can give (a bound), or the rigid guess already needs
         // Ω² ≤ 0.
-        if (!rigid) rigid = rigid_solve(v, *c, options.newton, out.residual_evaluations);
+        if (!rigid) rigid = rigid_solve(v, c, options.newton, out.residual_evaluations);
         if (rigid) {
-            const NoTurnReason bound = reach_bound(v, *c, *rigid);
+            const NoTurnReason bound = reach_bound(v, c, *rigid);
             if (bound != NoTurnReason::none) return no_turn(bound);
             if (!((*rigid)[kOmegaSquared] > 0.0)) return no_turn(NoTurnReason::omega_squared_nonpositive);
         }
@@ -250,16 +254,16 @@ PointResult solve_from_start(const vehicle::Vehicle& v, double roll_rad, double 
     // the residual with the vehicle's laws evaluates it with rigid_laws =
     // false), else evaluated afresh.
     if (!last.matches(x)) {
-        last.dynamics = evaluate_dynamics(v, *c, x, false);
+        last.dynamics = evaluate_dynamics(v, c, x, false);
         last.valid = false;
     }
     const Dynamics<double>& d = last.dynamics;
-    const NoTurnReason why = classify(v, *c, x, d);
+    const NoTurnReason why = classify(v, c, x, d);
     if (why != NoTurnReason::none) return no_turn(why);
 
     out.status = PointStatus::solved;
     out.solution = x;
-    fill_solution(v, *c, x, d, out);
+    fill_solution(v, c, x, d, out);
     if (options.relative_equilibrium_check) {
         out.check_relative_equilibrium = dynamics::relative_equilibrium_check(v, out);
     }
