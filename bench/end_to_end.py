@@ -121,7 +121,8 @@ def machine_clock(binary):
 
 def print_clock(when, binary):
     ns = machine_clock(binary)
-    print(f"machine clock {when}: " + ("no steadyturn_bench with BM_MachineClock beside the binary" if ns is None else f"{ns:.2f} ns a step"))
+    reading = "no steadyturn_bench with BM_MachineClock beside the binary" if ns is None else f"{ns:.2f} ns a step"
+    print(f"machine clock {when}: {reading}")
 
 
 def main():

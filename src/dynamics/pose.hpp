@@ -198,7 +198,7 @@ inline Pose<double> pose_of(const vehicle::Vehicle& v, const vehicle::Configurat
     p.pitch = c.pitch_rad;
     p.rear_rotation = c.rear_rotation;
     p.front_rotation = c.front_rotation;
-    p.pitch_axis = {0.0, std::cos(c.roll_rad), std::sin(c.roll_rad)};  // Rx(φ) ŷ
+    p.pitch_axis = c.rear_rotation.col(1);  // Rx(φ) Ry(μ) ŷ = Rx(φ) ŷ
     p.steer_axis = c.steer_axis;
     p.steer_point = c.steer_axis_point_m;
     p.rear_frame_centre = c.rear_frame_centre_m;

@@ -47,6 +47,12 @@ std::array<double, 4> hermite_weight_slopes(double theta, double length) {
             (3.0 * t2 - 2.0 * theta) * length};
 }
 
+// The δ component of a segment's Hermite combination with weights w of
+// y_a, t_a, y_b, t_b (hermite_weights: δ; hermite_weight_slopes: dδ/dθ).
+double steer_with(const std::array<double, 4>& w, const ArcNode& a, const ArcNode& b) {
+    return w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] + w[3] * b.tangent[kSteer];
+}
+
 }  // namespace
 
 PrincipalArc::PrincipalArc(const vehicle::Vehicle& v, double roll_rad, const ArcOptions& options)
@@ -483,8 +489,7 @@ double PrincipalArc::steer_between(std::size_t i, double theta, double length) c
     if (theta == 0.0) return a.y[kSteer];
     const ArcNode& b = node(i + 1);
     if (theta == 1.0) return b.y[kSteer];
-    const std::array<double, 4> w = hermite_weights(theta, length);
-    return w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] + w[3] * b.tangent[kSteer];
+    return steer_with(hermite_weights(theta, length), a, b);
 }
 
 std::optional<std::pair<std::size_t, double>> PrincipalArc::first_crossing(double steer_rad) const {
@@ -522,10 +527,7 @@ std::optional<std::pair<std::size_t, double>> PrincipalArc::first_crossing(doubl
             const double g = u(i, theta) - target;
             if (g == 0.0) break;
             (g > 0.0 ? lo : hi) = theta;
-            const std::array<double, 4> w = hermite_weight_slopes(theta, length);
-            const double slope = sense_steer(w[0] * a.y[kSteer] + w[1] * a.tangent[kSteer] + w[2] * b.y[kSteer] +
-                                             w[3] * b.tangent[kSteer]);
-            const double step = g / slope;
+            const double step = g / sense_steer(steer_with(hermite_weight_slopes(theta, length), a, b));
             // A Newton step this short ends it (θ may then sit on the bracket's end).
             if (std::abs(step) <= kCrossingTolerance) {
                 theta = std::clamp(theta - step, lo, hi);

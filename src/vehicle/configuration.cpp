@@ -211,7 +211,8 @@ const RigidBody& RollGeometry::rear_body(double inside) const {
 }
 
 std::optional<double> pitch_root(const Vehicle& v, double roll_rad, double steer_rad, double pitch_guess_rad) {
-    return pitch_root_of(v, fixed_parts(v, std::sin(roll_rad), std::cos(roll_rad), nominal_steer_axis(v), steer_rad), pitch_guess_rad);
+    const FixedParts fixed = fixed_parts(v, std::sin(roll_rad), std::cos(roll_rad), nominal_steer_axis(v), steer_rad);
+    return pitch_root_of(v, fixed, pitch_guess_rad);
 }
 
 std::optional<Configuration> configure(const Vehicle& v, double roll_rad, double steer_rad,

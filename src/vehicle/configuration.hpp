@@ -64,8 +64,9 @@ Eigen::Vector3d nominal_steer_axis_point(const Vehicle& v);
 Eigen::Vector3d nominal_steer_axis(const Vehicle& v);
 
 // What every configuration at one roll φ shares: φ's sine and cosine, the
-// nominal steering axis, and the rear-frame body with the rider posed to each side MODEL.md §11 allows
-// at that roll (inside_sign: one side unless φ = 0). A principal arc forms
+// nominal steering axis, and the rear-frame body with the rider posed to
+// each side MODEL.md §11 allows at that roll (inside_sign: one side unless
+// φ = 0). A principal arc forms
 // it once for all its configurations instead of at every one (the rider's
 // pose and the combined body are 0.6 k of a configuration's 4.5 k
 // instructions). Built from one vehicle, for configurations of that vehicle.

@@ -388,7 +388,8 @@ TEST(PrincipalArc, SpeedNewtonRootIsSolvedWhereItWasEvaluated) {
 // is t̂ itself. Every node of the arcs at 10°, 35° and 55°, 5–300 km/h.
 // The arcs at 10°, 35° and 55° of roll, traced over 5–300 km/h.
 // ∂r/∂x at an arc node, linearised afresh (the node keeps only inverses).
-equilibrium::Jacobian jacobian_at(const vehicle::Vehicle& v, const solver::PrincipalArc& arc, const solver::ArcNode& n) {
+equilibrium::Jacobian jacobian_at(const vehicle::Vehicle& v, const solver::PrincipalArc& arc,
+                                  const solver::ArcNode& n) {
     const auto c = vehicle::configure(v, arc.roll_rad(), n.steer_rad, n.pitch_rad);
     if (!c) return equilibrium::Jacobian::Constant(kNaN);
     equilibrium::State r;

@@ -98,7 +98,8 @@ TEST(RelativeEquilibrium, PoseIsTheConfigurationsToRoundOff) {
                 apart(a->contact, b->contact);
                 apart(a->heading, b->heading);
                 apart(a->lateral, b->lateral);
-                worst = std::max({worst, std::abs(a->camber - b->camber), std::abs(a->rolling_radius - b->rolling_radius)});
+                worst = std::max(
+                    {worst, std::abs(a->camber - b->camber), std::abs(a->rolling_radius - b->rolling_radius)});
             }
             EXPECT_LT(worst, 1e-15) << roll_deg << " deg, steer " << steer_deg;
             ++poses;
@@ -122,7 +123,8 @@ TEST(RelativeEquilibrium, CheckWithTheSolvedConfigurationIsTheCheckWithout) {
             ASSERT_TRUE(configuration) << roll_deg << " " << j;
             const double given = dynamics::relative_equilibrium_check(v, p, nullptr, &*configuration);
             const double formed = dynamics::relative_equilibrium_check(v, p);
-            EXPECT_EQ(std::bit_cast<std::uint64_t>(given), std::bit_cast<std::uint64_t>(formed)) << roll_deg << " " << j;
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(given), std::bit_cast<std::uint64_t>(formed))
+                << roll_deg << " " << j;
             EXPECT_LT(given, 1e-9);
             ++points;
         }
